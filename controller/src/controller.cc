@@ -1,0 +1,104 @@
+#include "dualhex/controller/controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dualhex::control {
+namespace {
+
+// Index of the period [n T, (n+1) T) holding t; the 1e-9 absorbs the rounding of
+// accumulated time steps (t = k dt is not exact in binary).
+double tick_index(double t_s, double rate_hz) { return std::floor(t_s * rate_hz + 1e-9); }
+
+Vec3 v3(const double* a) { return Vec3(a[0], a[1], a[2]); }
+void put(double* a, const Vec3& v) { a[0] = v.x(); a[1] = v.y(); a[2] = v.z(); }
+
+}  // namespace
+
+Controller::Controller(const VehicleParams& params, const ControllerSettings& settings)
+    : params_(params), settings_(settings) {}
+
+double Controller::rotor_speed_for_thrust(double thrust_N) const {
+  return std::sqrt(std::fmax(thrust_N, 0.0) / params_.C_L);
+}
+
+bool Controller::step(double t_s, const Measurement& m, const ReferenceSample& ref, ControllerState& s) const {
+  const double rates[3] = {settings_.position_rate_hz, settings_.attitude_rate_hz, settings_.frame_rate_hz};
+  bool due[3];
+  for (int i = 0; i < 3; ++i) {
+    const double n = tick_index(t_s, rates[i]);
+    due[i] = n > s.last_tick[i];
+    if (due[i]) s.last_tick[i] = n;
+  }
+  if (due[0]) position_tick(m, ref, s);
+  if (due[1]) attitude_tick(m, ref, s);
+  if (due[2]) frame_tick(m, s);
+  return due[0] || due[1] || due[2];
+}
+
+void Controller::position_tick(const Measurement& m, const ReferenceSample& ref, ControllerState& s) const {
+  const double dt = 1.0 / settings_.position_rate_hz;
+  // Anti-windup: the allocation cut lateral force, or a mixer shifted the collective.
+  const bool freeze_xy = s.lateral_scale < 1.0;
+  const bool freeze_z = s.mixer_saturated != 0.0;
+  put(s.a_cmd_W, position_loop(settings_.body, s.body, ref, m.p_W, m.v_W, dt, freeze_xy, freeze_z));
+}
+
+void Controller::attitude_tick(const Measurement& m, const ReferenceSample& ref, ControllerState& s) const {
+  const double dt = 1.0 / settings_.attitude_rate_hz;
+  Vec3 euler = ref.euler_rad;
+  const bool clamped = clamp_attitude_reference(settings_.body, euler);
+  s.attitude_ref_clamped = clamped ? 1.0 : 0.0;
+  put(s.ref_euler_rad, euler);
+  const Mat3 R_ref = rotation_from_euler_zyx(euler.x(), euler.y(), euler.z());
+  // A clamped reference is held still: its rates would drive toward the unreachable attitude.
+  const Vec3 w_ref_B = clamped ? Vec3::Zero() : body_rate_from_euler_rates(euler, ref.euler_rate_rad_s);
+  const Vec3 alpha_ff_B = clamped ? Vec3::Zero() : body_rate_from_euler_rates(euler, ref.euler_acc_rad_s2);
+  const bool freeze = s.torque_scale < 1.0;
+  const Vec3 alpha = attitude_loop(settings_.body, s.body, R_ref, w_ref_B, alpha_ff_B, m.R_WB, m.w_B, dt, freeze);
+  put(s.alpha_cmd_B, alpha);
+
+  const Vec3 force = desired_force_B(params_, m.R_WB, v3(s.a_cmd_W));
+  const Vec3 torque = desired_torque_B(params_, m.w_B, alpha);
+  put(s.force_B, force);
+  put(s.torque_B, torque);
+  const AllocationResult a = allocate(params_, settings_.allocation, force, torque);
+  s.tilt_ref_rad[0] = a.top.roll_rad;
+  s.tilt_ref_rad[1] = a.top.pitch_rad;
+  s.tilt_ref_rad[2] = a.bottom.roll_rad;
+  s.tilt_ref_rad[3] = a.bottom.pitch_rad;
+  s.frame_thrust_ref_N[0] = a.top.thrust_N;
+  s.frame_thrust_ref_N[1] = a.bottom.thrust_N;
+  s.lateral_scale = a.lateral_scale;
+  s.torque_scale = a.torque_scale;
+  s.yaw_limited = a.yaw_limited ? 1.0 : 0.0;
+}
+
+void Controller::frame_tick(const Measurement& m, ControllerState& s) const {
+  const double dt = 1.0 / settings_.frame_rate_hz;
+  const Vec3 alpha_B = v3(s.alpha_cmd_B);
+  const FrameCommand top = frame_loop(settings_.frame, params_, params_.top, s.top, s.tilt_ref_rad[0],
+                                      s.tilt_ref_rad[1], s.frame_thrust_ref_N[0], m.top, m.R_WB, m.w_B,
+                                      alpha_B, dt);
+  const FrameCommand bottom = frame_loop(settings_.frame, params_, params_.bottom, s.bottom, s.tilt_ref_rad[2],
+                                         s.tilt_ref_rad[3], s.frame_thrust_ref_N[1], m.bottom, m.R_WB, m.w_B,
+                                         alpha_B, dt);
+  s.tilt_rad[0] = top.tilt_rad.x();
+  s.tilt_rad[1] = top.tilt_rad.y();
+  s.tilt_rad[2] = bottom.tilt_rad.x();
+  s.tilt_rad[3] = bottom.tilt_rad.y();
+  const double f_max = params_.thrust_max_N();
+  const MixerResult mt = mix_frame(params_.top, true, settings_.mixer, f_max, top.thrust_N, top.torque_x_Nm,
+                                   top.torque_y_Nm);
+  const MixerResult mb = mix_frame(params_.bottom, false, settings_.mixer, f_max, bottom.thrust_N,
+                                   bottom.torque_x_Nm, bottom.torque_y_Nm);
+  s.mixer_saturated = (mt.saturated() || mb.saturated()) ? 1.0 : 0.0;
+  for (int i = 0; i < 3; ++i) {
+    s.thrust_cmd_N[i] = mt.thrust_N[i];
+    s.thrust_cmd_N[i + 3] = mb.thrust_N[i];
+  }
+  for (int i = 0; i < 6; ++i)
+    s.u[i] = std::clamp(rotor_speed_for_thrust(s.thrust_cmd_N[i]) / params_.omega_max_rad_s, 0.0, 1.0);
+}
+
+}  // namespace dualhex::control
