@@ -1,0 +1,13 @@
+# The MuJoCo side: rotor and reaction-torque models, configuration read from the MJCF,
+# the controller run inside mj_step. MuJoCo 2.2.2 specifics live in src/mujoco222_callbacks.cc.
+add_library(dualhex_plugin SHARED
+  src/rotor_model.cc
+  src/vehicle_model.cc
+  src/imperfections.cc
+  src/ideal_measurement.cc
+  src/vehicle_plugin.cc
+  src/mujoco222_callbacks.cc
+  src/mujoco_errors.cc
+)
+target_include_directories(dualhex_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dualhex_plugin PUBLIC dualhex_controller mujoco::mujoco PRIVATE Threads::Threads)

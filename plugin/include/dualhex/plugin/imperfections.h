@@ -1,0 +1,32 @@
+// Imperfections of the simulated vehicle, applied to the compiled model (the controller keeps
+// the nominal values it read before). They exist so that tests do not only ever fly a perfectly
+// symmetric vehicle, which hides most errors.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "dualhex/controller/geometry.h"
+#include "dualhex/plugin/vehicle_model.h"
+
+namespace dualhex::plugin {
+
+struct Imperfections {
+  control::Vec3 fuselage_com_offset_m = control::Vec3::Zero();  // shift of the fuselage's centre of mass, in B
+  std::array<double, 6> C_L_scale{1, 1, 1, 1, 1, 1};            // per rotor, multiplies C_L
+  std::array<double, 6> C_T_scale{1, 1, 1, 1, 1, 1};            // per rotor, multiplies C_T (so kappa = C_T/C_L)
+  std::array<double, 6> motor_tau_scale{1, 1, 1, 1, 1, 1};      // per rotor, multiplies every motor time constant
+};
+
+// The named, documented "imperfect" vehicle of the regression scenarios (plugin/README.md):
+// fuselage centre of mass 5 mm off in x and y, C_L and C_T spread over +-3 %, motor time
+// constants over +-10 %, in fixed patterns so that every run is the same.
+Imperfections imperfect_vehicle();
+
+// Applies to m (body_ipos, actuator gainprm, gear, dynprm) and refreshes v's rotor parameters.
+// Returns false with a message naming the field if a scale is not finite and positive.
+bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, std::string* error);
+
+}  // namespace dualhex::plugin

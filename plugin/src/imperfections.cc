@@ -1,0 +1,46 @@
+#include "dualhex/plugin/imperfections.h"
+
+#include <cmath>
+
+namespace dualhex::plugin {
+
+Imperfections imperfect_vehicle() {
+  Imperfections imp;
+  imp.fuselage_com_offset_m = control::Vec3(0.005, 0.005, 0.0);
+  imp.C_L_scale = {1.03, 0.97, 1.015, 0.985, 1.03, 0.97};
+  imp.C_T_scale = {0.98, 1.03, 1.01, 0.97, 0.99, 1.02};
+  imp.motor_tau_scale = {1.10, 0.90, 1.05, 0.95, 0.90, 1.10};
+  return imp;
+}
+
+bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, std::string* error) {
+  for (int i = 0; i < 6; ++i) {
+    const double scales[3] = {imp.C_L_scale[i], imp.C_T_scale[i], imp.motor_tau_scale[i]};
+    const char* names[3] = {"C_L_scale", "C_T_scale", "motor_tau_scale"};
+    for (int k = 0; k < 3; ++k) {
+      if (!(std::isfinite(scales[k]) && scales[k] > 0.0 && scales[k] <= 10.0)) {
+        *error = std::string("imperfection ") + names[k] + "[" + std::to_string(i + 1) +
+                 "] = " + std::to_string(scales[k]) + " is out of range; allowed: (0, 10]";
+        return false;
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::isfinite(imp.fuselage_com_offset_m[k]) && std::fabs(imp.fuselage_com_offset_m[k]) <= 0.1)) {
+      *error = "imperfection fuselage_com_offset_m[" + std::to_string(k) + "] is out of range; allowed: [-0.1, 0.1] m";
+      return false;
+    }
+  }
+  const int b = v->fuselage_body;
+  for (int k = 0; k < 3; ++k) m->body_ipos[3 * b + k] += imp.fuselage_com_offset_m[k];
+  for (int i = 0; i < 6; ++i) {
+    const int a = v->rotor_ids[i].actuator;
+    m->actuator_gainprm[mjNGAIN * a] *= imp.C_L_scale[i];
+    m->actuator_gear[6 * a + 5] *= imp.C_T_scale[i] / imp.C_L_scale[i];
+    for (int k = 0; k < 3; ++k) m->actuator_dynprm[mjNDYN * a + k] *= imp.motor_tau_scale[i];
+    v->rotors[i] = rotor_params_from_model(m, v->rotor_ids[i]);
+  }
+  return true;
+}
+
+}  // namespace dualhex::plugin

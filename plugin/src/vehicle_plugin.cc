@@ -1,0 +1,105 @@
+#include "dualhex/plugin/vehicle_plugin.h"
+
+#include <cstring>
+
+#include <Eigen/Geometry>
+
+#include "dualhex/plugin/ideal_measurement.h"
+#include "dualhex/plugin/rotor_model.h"
+
+namespace dualhex::plugin {
+namespace {
+using control::Vec3;
+}
+
+std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, std::string* error) {
+  std::unique_ptr<VehiclePlugin> p(new VehiclePlugin());
+  if (!read_vehicle_model(m, UserdataLayout::kTotal, &p->vehicle_, error)) return nullptr;
+  if (m->nu > kMaxActuators) {
+    *error = "model has " + std::to_string(m->nu) + " actuators; allowed: <= " + std::to_string(kMaxActuators);
+    return nullptr;
+  }
+  for (int a = 0; a < kMaxActuators; ++a) p->rotor_of_actuator_[a] = -1;
+  for (int i = 0; i < 6; ++i) p->rotor_of_actuator_[p->vehicle_.rotor_ids[i].actuator] = i;
+  return p;
+}
+
+void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> controller,
+                                   control::ReferenceSpec reference, MeasurementFn measurement) {
+  controller_ = std::move(controller);
+  reference_ = std::move(reference);
+  measurement_ = std::move(measurement);
+}
+
+void VehiclePlugin::init_data(mjData* d) const {
+  const control::ControllerState s;
+  std::memcpy(d->userdata + UserdataLayout::kControllerOffset, &s, sizeof(s));
+}
+
+control::ControllerState VehiclePlugin::controller_state(const mjData* d) const {
+  control::ControllerState s;
+  std::memcpy(&s, d->userdata + UserdataLayout::kControllerOffset, sizeof(s));
+  return s;
+}
+
+mjtNum VehiclePlugin::act_dyn(const mjModel*, const mjData* d, int actuator) const {
+  const int i = rotor_of_actuator(actuator);
+  if (i < 0) return 0.0;
+  return rotor_acceleration(vehicle_.rotors[i], d->act[vehicle_.rotor_ids[i].act_adr], d->ctrl[actuator]);
+}
+
+mjtNum VehiclePlugin::act_gain(const mjModel*, const mjData* d, int actuator) const {
+  // force = gain * act = C_L w * w: the thrust along the rotor site's z; the gear's sixth
+  // component turns the same force into the drag torque -/+ kappa f about that axis.
+  const int i = rotor_of_actuator(actuator);
+  if (i < 0) return 0.0;
+  return vehicle_.rotors[i].C_L * d->act[vehicle_.rotor_ids[i].act_adr];
+}
+
+void VehiclePlugin::passive(const mjModel* m, mjData* d) const {
+  if (!vehicle_.gyroscopic || vehicle_.rotor_inertia_kgm2 == 0.0) return;
+  // Each rotor carries spin momentum h = spin I_r w z_F. Turning it with the frame (w_F x h)
+  // and spinning it up (I_r dw/dt z_F) takes a torque the rotor's reaction returns to the frame:
+  // tau_F = -w_F x h - spin I_r (dw/dt) z_F. dw/dt is the motor model at the current command
+  // (the value mjcb_act_dyn will return for this state, except on a step where the controller
+  // changes the command, which reaches the reaction one step later).
+  for (int f = 0; f < 2; ++f) {
+    const int b = vehicle_.frame(f).body;
+    const Vec3 w_F_W(d->cvel[6 * b], d->cvel[6 * b + 1], d->cvel[6 * b + 2]);  // angular part, world axes
+    const Vec3 z_W(d->xmat[9 * b + 2], d->xmat[9 * b + 5], d->xmat[9 * b + 8]);
+    double momentum = 0.0, spin_up = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const int i = 3 * f + k;
+      const RotorParams& r = vehicle_.rotors[i];
+      const double w = d->act[vehicle_.rotor_ids[i].act_adr];
+      momentum += r.spin * vehicle_.rotor_inertia_kgm2 * w;
+      spin_up += r.spin * vehicle_.rotor_inertia_kgm2 *
+                 rotor_acceleration(r, w, d->ctrl[vehicle_.rotor_ids[i].actuator]);
+    }
+    const Vec3 torque_W = -w_F_W.cross(momentum * z_W) - spin_up * z_W;
+    mjtNum force[3] = {0, 0, 0};
+    mjtNum torque[3] = {torque_W.x(), torque_W.y(), torque_W.z()};
+    mj_applyFT(m, d, force, torque, d->xipos + 3 * b, b, d->qfrc_passive);
+  }
+}
+
+void VehiclePlugin::control(const mjModel* m, mjData* d) const {
+  if (!controller_) return;
+  const control::Measurement meas = measurement_ ? measurement_(m, d) : ideal_measurement(m, d, vehicle_);
+  const control::ReferenceSample ref = control::evaluate_reference(reference_, d->time);
+  control::ControllerState s = controller_state(d);
+  if (controller_->step(d->time, meas, ref, s))
+    std::memcpy(d->userdata + UserdataLayout::kControllerOffset, &s, sizeof(s));
+  for (int i = 0; i < 6; ++i) d->ctrl[vehicle_.rotor_ids[i].actuator] = s.u[i];
+  if (vehicle_.mocap_reference >= 0) {
+    const int k = vehicle_.mocap_reference;
+    const Eigen::Quaterniond q(control::rotation_from_euler_zyx(s.ref_euler_rad[0], s.ref_euler_rad[1], s.ref_euler_rad[2]));
+    for (int j = 0; j < 3; ++j) d->mocap_pos[3 * k + j] = ref.p_W[j];
+    d->mocap_quat[4 * k] = q.w();
+    d->mocap_quat[4 * k + 1] = q.x();
+    d->mocap_quat[4 * k + 2] = q.y();
+    d->mocap_quat[4 * k + 3] = q.z();
+  }
+}
+
+}  // namespace dualhex::plugin
