@@ -10,11 +10,11 @@
 namespace dualhex::control {
 
 struct BodyGains {
-  Vec3 kp_position{1.6, 1.6, 2.0};   // 1/s: velocity command per metre of error
+  Vec3 kp_position{3.0, 3.0, 3.0};   // 1/s: velocity command per metre of error
   double max_speed_xy_m_s = 2.0;     // m/s, limit of the position loop's correction
   double max_speed_z_m_s = 1.2;      // m/s
-  PidGains velocity_xy{4.0, 3.0, 0.0, 30.0, 3.0, 6.0};   // 1/s, 1/s^2 -> m/s^2
-  PidGains velocity_z{5.0, 4.0, 0.0, 30.0, 4.0, 8.0};
+  PidGains velocity_xy{8.0, 8.0, 0.0, 30.0, 3.0, 6.0};   // 1/s, 1/s^2 -> m/s^2
+  PidGains velocity_z{6.0, 6.0, 0.0, 30.0, 4.0, 8.0};
   Vec3 kp_attitude{6.0, 6.0, 4.0};   // 1/s: rate command per radian of error
   double max_rate_rad_s = 3.0;       // rad/s
   PidGains rate_xy{16.0, 20.0, 0.0, 60.0, 20.0, 60.0};   // 1/s -> rad/s^2

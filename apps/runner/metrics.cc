@@ -1,0 +1,78 @@
+#include "runner/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dualhex/controller/body_controller.h"
+
+namespace dualhex::runner {
+namespace {
+constexpr double kDeg = 57.29577951308232;
+// A hinge counts as on its stop within 0.01 deg of the range: the tightened limit holds a
+// pressed frame at 20.002 deg (models/README.md), so contact shows as >= 19.99.
+constexpr double kLimitBand_rad = 0.01 / kDeg;
+}  // namespace
+
+MetricsAccumulator::MetricsAccumulator(double settle_time_s, double mass_kg, double gravity_m_s2, double tilt_limit_rad)
+    : settle_(settle_time_s), mg_(mass_kg * gravity_m_s2), limit_(tilt_limit_rad) {}
+
+void MetricsAccumulator::add(const Sample& s) {
+  ++n_all_;
+  max_speed_ = std::max(max_speed_, s.v_W.norm());
+  const double e_pos = (s.p_W - s.ref_p_W).norm();
+  final_pos_err_ = e_pos;
+  if (s.t_s + 1e-9 < settle_) return;
+  ++n_;
+  pos_sq_ += e_pos * e_pos;
+  pos_max_ = std::max(pos_max_, e_pos);
+  const control::Mat3 R = control::rotation_from_euler_zyx(s.euler_rad.x(), s.euler_rad.y(), s.euler_rad.z());
+  const control::Mat3 R_ref =
+      control::rotation_from_euler_zyx(s.ref_euler_rad.x(), s.ref_euler_rad.y(), s.ref_euler_rad.z());
+  const double e_att = control::attitude_error_B(R, R_ref).norm();
+  att_sq_ += e_att * e_att;
+  att_max_ = std::max(att_max_, e_att);
+  rp_max_ = std::max({rp_max_, std::fabs(s.euler_rad.x() - s.ref_euler_rad.x()),
+                      std::fabs(s.euler_rad.y() - s.ref_euler_rad.y())});
+  const double yaw_err = std::remainder(s.euler_rad.z() - s.ref_euler_rad.z(), 2.0 * M_PI);
+  yaw_max_ = std::max(yaw_max_, std::fabs(yaw_err));
+  thrust_ratio_sum_ += s.thrust_sum_N / mg_;
+  axis_tilt_max_ = std::max({axis_tilt_max_, s.rotor_axis_tilt_rad[0], s.rotor_axis_tilt_rad[1]});
+  if (s.mixer_saturated) ++rotor_sat_;
+  if (s.lateral_scale < 1.0 || s.torque_scale < 1.0) ++lateral_sat_;
+  if (s.attitude_ref_clamped) ++att_clamped_;
+}
+
+void MetricsAccumulator::add_hinges(const double tilt_rad[4], double dt_s) {
+  bool on_stop = false;
+  for (int k = 0; k < 4; ++k) {
+    max_tilt_ = std::max(max_tilt_, std::fabs(tilt_rad[k]));
+    on_stop = on_stop || std::fabs(tilt_rad[k]) >= limit_ - kLimitBand_rad;
+  }
+  if (on_stop) hinge_limit_time_ += dt_s;
+}
+
+std::map<std::string, double> MetricsAccumulator::finish(double wall_time_s, double sim_time_s) const {
+  const double n = std::max<long>(n_, 1);
+  std::map<std::string, double> m;
+  m["position_rms_m"] = std::sqrt(pos_sq_ / n);
+  m["position_max_m"] = pos_max_;
+  m["attitude_rms_deg"] = std::sqrt(att_sq_ / n) * kDeg;
+  m["attitude_max_deg"] = att_max_ * kDeg;
+  m["roll_pitch_max_deg"] = rp_max_ * kDeg;
+  m["yaw_max_deg"] = yaw_max_ * kDeg;
+  m["max_frame_tilt_deg"] = max_tilt_ * kDeg;
+  m["hinge_limit_time_s"] = hinge_limit_time_;
+  m["rotor_saturation_fraction"] = rotor_sat_ / n;
+  m["lateral_saturation_fraction"] = lateral_sat_ / n;
+  m["attitude_ref_clamped_fraction"] = att_clamped_ / n;
+  m["hover_thrust_ratio"] = thrust_ratio_sum_ / n;
+  m["rotor_axis_tilt_max_deg"] = axis_tilt_max_ * kDeg;
+  m["final_position_error_m"] = final_pos_err_;
+  m["max_speed_m_s"] = max_speed_;
+  m["samples_after_settle"] = double(n_);
+  m["wall_time_s"] = wall_time_s;
+  m["real_time_factor"] = wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0;
+  return m;
+}
+
+}  // namespace dualhex::runner

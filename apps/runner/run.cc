@@ -1,0 +1,126 @@
+#include "runner/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "runner/atomic_file.h"
+#include "runner/metrics.h"
+#include "runner/trace_writer.h"
+
+namespace dualhex::runner {
+namespace {
+
+struct Verdict {
+  bool pass = true;
+  nlohmann::ordered_json items = nlohmann::ordered_json::array();
+};
+
+Verdict check_expectations(const Scenario& sc, VehicleVariant variant, const std::map<std::string, double>& metrics) {
+  Verdict v;
+  for (const Expectation& e : sc.expectations) {
+    nlohmann::ordered_json item;
+    item["metric"] = e.metric;
+    const auto it = metrics.find(e.metric);
+    const bool imperfect = variant == VehicleVariant::kImperfect;
+    const std::optional<double> max = imperfect && e.max_imperfect ? e.max_imperfect : e.max;
+    const std::optional<double> min = imperfect && e.min_imperfect ? e.min_imperfect : e.min;
+    bool ok = it != metrics.end();
+    if (ok) {
+      item["value"] = it->second;
+      if (max) ok = ok && it->second <= *max;
+      if (min) ok = ok && it->second >= *min;
+    } else {
+      item["value"] = nullptr;
+      item["error"] = "unknown metric";
+    }
+    if (max) item["max"] = *max;
+    if (min) item["min"] = *min;
+    item["pass"] = ok;
+    v.pass = v.pass && ok;
+    v.items.push_back(item);
+  }
+  return v;
+}
+
+}  // namespace
+
+const char* variant_name(VehicleVariant v) { return v == VehicleVariant::kImperfect ? "imperfect" : "nominal"; }
+
+bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string& out_dir, RunResult* result,
+                  std::string* error, const StepObserver& observer) {
+  std::unique_ptr<Simulation> sim = Simulation::create(sc, variant, error);
+  if (!sim) return false;
+  if (!prepare_output_dir(out_dir, error)) return false;
+  const std::filesystem::path dir(out_dir);
+  TraceWriter trace;
+  if (!trace.open((dir / "trace.csv").string(), error)) return false;
+
+  const control::VehicleParams& p = sim->controller().params();
+  MetricsAccumulator metrics(sc.settle_time_s, p.mass_kg, p.gravity_m_s2, p.tilt_limit_rad);
+  const plugin::VehicleModel& v = sim->plugin().vehicle();
+  const long steps = sim->total_steps();
+  const long trace_every = std::max(1L, std::lround(1.0 / (sc.trace_rate_hz * sc.timestep_s)));
+  const auto wall_start = std::chrono::steady_clock::now();
+  long k = 0;
+  for (;; ++k) {
+    if (k % trace_every == 0 || k == steps) {
+      const Sample s = sim->sample();
+      trace.write(s);
+      metrics.add(s);
+    }
+    if (k == steps || !sim->step()) break;
+    const mjData* d = sim->data();
+    const double tilt[4] = {d->qpos[v.top.roll_qpos], d->qpos[v.top.pitch_qpos], d->qpos[v.bottom.roll_qpos],
+                            d->qpos[v.bottom.pitch_qpos]};
+    metrics.add_hinges(tilt, sc.timestep_s);
+    if (observer) observer(*sim);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (!trace.finish(error)) return false;
+
+  const std::map<std::string, double> m = metrics.finish(wall_s, sim->time());
+  Verdict verdict = check_expectations(sc, variant, m);
+  const bool diverged = sim->divergence().has_value();
+  result->diverged = diverged;
+  result->pass = verdict.pass && !diverged;
+
+  nlohmann::ordered_json& j = result->summary;
+  j = nlohmann::ordered_json::object();
+  j["scenario"] = sc.name;
+  j["file"] = sc.file;
+  j["vehicle"] = variant_name(variant);
+  j["pass"] = result->pass;
+  j["status"] = diverged ? "diverged" : (verdict.pass ? "passed" : "failed");
+  if (diverged) {
+    j["divergence"] = {{"t_s", sim->divergence()->t_s}, {"cause", sim->divergence()->cause}};
+  }
+  j["simulated_time_s"] = sim->time();
+  j["steps"] = k;
+  j["expectations"] = verdict.items;
+  nlohmann::ordered_json jm = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : m)
+    if (name != "wall_time_s" && name != "real_time_factor") jm[name] = value;
+  j["metrics"] = jm;
+  nlohmann::ordered_json gains = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : sc.gain_overrides) gains[name] = value;
+  j["gain_overrides"] = gains;
+  // The only part of the summary that differs between identical runs.
+  j["timing"] = {{"wall_time_s", m.at("wall_time_s")}, {"real_time_factor", m.at("real_time_factor")}};
+  if (!write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n", error)) return false;
+
+  std::ostringstream line;
+  line << (diverged ? "DIVERGED" : (result->pass ? "PASS" : "FAIL")) << " " << sc.name << " [" << variant_name(variant)
+       << "] position RMS " << m.at("position_rms_m") * 1000.0 << " mm, max tilt " << m.at("max_frame_tilt_deg")
+       << " deg, " << m.at("real_time_factor") << "x real time";
+  if (diverged) line << " (at t=" << sim->divergence()->t_s << " s: " << sim->divergence()->cause << ")";
+  for (const auto& item : verdict.items)
+    if (!item["pass"].get<bool>())
+      line << "\n  failed: " << item["metric"].get<std::string>() << " = "
+           << (item["value"].is_null() ? std::string("?") : std::to_string(item["value"].get<double>()));
+  result->verdict = line.str();
+  return true;
+}
+
+}  // namespace dualhex::runner

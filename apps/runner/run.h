@@ -1,0 +1,32 @@
+// Runs a scenario to the end: streams trace.csv, accumulates the metrics, checks the
+// expectations and writes summary.json (both atomically, in OUT_DIR).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "runner/scenario.h"
+#include "runner/simulation.h"
+
+namespace dualhex::runner {
+
+struct RunResult {
+  bool pass = false;
+  bool diverged = false;
+  nlohmann::ordered_json summary;
+  std::string verdict;  // one line for the terminal
+};
+
+// Called after each physics step (e.g. the renderer grabbing frames); may be empty.
+using StepObserver = std::function<void(Simulation&)>;
+
+// Returns false with *error on bad input (nothing written then). A flight that fails its
+// expectations or diverges is a successful run with pass == false.
+bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string& out_dir, RunResult* result,
+                  std::string* error, const StepObserver& observer = nullptr);
+
+const char* variant_name(VehicleVariant v);
+
+}  // namespace dualhex::runner

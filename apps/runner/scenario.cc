@@ -1,0 +1,719 @@
+// Scenario file parser (format: scenarios/README.md). Strict: unknown elements or
+// attributes, malformed numbers, non-finite values and out-of-range values are errors with
+// "FILE:LINE: ELEMENT/ATTRIBUTE: problem; allowed: RANGE". No MuJoCo here.
+#include "runner/scenario.h"
+
+#include <tinyxml2.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace dualhex::runner {
+namespace {
+
+namespace fs = std::filesystem;
+using control::ControllerSettings;
+using control::PidGains;
+using control::Vec3;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kMaxSteps = 1e8;
+constexpr std::size_t kMaxNameLength = 100;
+
+// ---------------------------------------------------------------------------------------
+// Ranges and their text.
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+struct Range {
+  double min = -HUGE_VAL, max = HUGE_VAL;
+  bool min_exclusive = false, max_exclusive = false;
+  std::string unit;
+
+  bool contains(double v) const {
+    if (min_exclusive ? !(v > min) : !(v >= min)) return false;
+    if (max_exclusive ? !(v < max) : !(v <= max)) return false;
+    return true;
+  }
+  std::string text() const {
+    std::string s;
+    if (std::isinf(max)) {
+      s = (min_exclusive ? "> " : ">= ") + fmt(min);
+    } else if (std::isinf(min)) {
+      s = (max_exclusive ? "< " : "<= ") + fmt(max);
+    } else {
+      s = std::string(min_exclusive ? "(" : "[") + fmt(min) + ", " + fmt(max) + (max_exclusive ? ")" : "]");
+    }
+    if (!unit.empty()) s += " " + unit;
+    return s;
+  }
+};
+
+Range closed(double lo, double hi, std::string unit) { return Range{lo, hi, false, false, std::move(unit)}; }
+Range left_open(double lo, double hi, std::string unit) { return Range{lo, hi, true, false, std::move(unit)}; }
+Range at_least(double lo, std::string unit) { return Range{lo, HUGE_VAL, false, false, std::move(unit)}; }
+Range any_finite() { return Range{}; }
+
+Range range_of(const GainField& f) { return Range{f.min, f.max, f.min_exclusive, false, f.unit}; }
+
+// ---------------------------------------------------------------------------------------
+// The gain table: one row per tunable number, used by the parser, set_gain and --help.
+
+struct GainEntry {
+  GainField field;
+  std::function<void(ControllerSettings&, double)> set;
+};
+
+const std::vector<GainEntry>& gain_table() {
+  static const std::vector<GainEntry> table = [] {
+    std::vector<GainEntry> t;
+    using Setter = std::function<void(ControllerSettings&, double)>;
+    auto add = [&t](const std::string& name, double lo, double hi, const std::string& unit, bool min_exclusive,
+                    bool integer, Setter set) {
+      t.push_back(GainEntry{GainField{name, lo, hi, unit, min_exclusive, integer}, std::move(set)});
+    };
+    // Families of ranges (the brief): gains [0, 1e5], limits (0, 1e6], cutoff [0, 1e4] Hz.
+    auto gain = [&add](const std::string& name, const std::string& unit, Setter set) {
+      add(name, 0.0, 1e5, unit, false, false, std::move(set));
+    };
+    auto limit = [&add](const std::string& name, const std::string& unit, Setter set) {
+      add(name, 0.0, 1e6, unit, true, false, std::move(set));
+    };
+    using PidRef = std::function<PidGains&(ControllerSettings&)>;
+    auto pid = [&](const std::string& prefix, const std::string& out_unit, PidRef ref) {
+      gain(prefix + ".kp", "1/s", [ref](ControllerSettings& s, double v) { ref(s).kp = v; });
+      gain(prefix + ".ki", "1/s^2", [ref](ControllerSettings& s, double v) { ref(s).ki = v; });
+      gain(prefix + ".kd", "1", [ref](ControllerSettings& s, double v) { ref(s).kd = v; });
+      // 0 switches the derivative filter off (pid.cc), which the frame loops use by default.
+      add(prefix + ".derivative_cutoff_hz", 0.0, 1e4, "Hz (0: unfiltered)", false, false,
+          [ref](ControllerSettings& s, double v) { ref(s).derivative_cutoff_hz = v; });
+      limit(prefix + ".integral_limit", out_unit, [ref](ControllerSettings& s, double v) { ref(s).integral_limit = v; });
+      limit(prefix + ".output_limit", out_unit, [ref](ControllerSettings& s, double v) { ref(s).output_limit = v; });
+    };
+    using VecRef = std::function<Vec3&(ControllerSettings&)>;
+    auto vec3 = [&](const std::string& prefix, const std::string& unit, VecRef ref) {
+      const char* axes[3] = {"x", "y", "z"};
+      for (int i = 0; i < 3; ++i)
+        gain(prefix + "." + axes[i], unit, [ref, i](ControllerSettings& s, double v) { ref(s)[i] = v; });
+    };
+    auto flag = [&add](const std::string& name, std::function<bool&(ControllerSettings&)> ref) {
+      add(name, 0.0, 1.0, "(0 off, 1 on)", false, true, [ref](ControllerSettings& s, double v) { ref(s) = v != 0.0; });
+    };
+
+    vec3("body.kp_position", "1/s", [](ControllerSettings& s) -> Vec3& { return s.body.kp_position; });
+    limit("body.max_speed_xy", "m/s", [](ControllerSettings& s, double v) { s.body.max_speed_xy_m_s = v; });
+    limit("body.max_speed_z", "m/s", [](ControllerSettings& s, double v) { s.body.max_speed_z_m_s = v; });
+    pid("body.velocity_xy", "m/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.velocity_xy; });
+    pid("body.velocity_z", "m/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.velocity_z; });
+    vec3("body.kp_attitude", "1/s", [](ControllerSettings& s) -> Vec3& { return s.body.kp_attitude; });
+    limit("body.max_rate", "rad/s", [](ControllerSettings& s, double v) { s.body.max_rate_rad_s = v; });
+    pid("body.rate_xy", "rad/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.rate_xy; });
+    pid("body.rate_z", "rad/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.rate_z; });
+    add("body.max_attitude_ref_deg", 0.0, 90.0, "deg", true, false,
+        [](ControllerSettings& s, double v) { s.body.max_attitude_ref_rad = v * kDegToRad; });
+    pid("frame.angle", "rad/s", [](ControllerSettings& s) -> PidGains& { return s.frame.angle; });
+    pid("frame.rate", "rad/s^2", [](ControllerSettings& s) -> PidGains& { return s.frame.rate; });
+    flag("frame.gyroscopic_feedforward", [](ControllerSettings& s) -> bool& { return s.frame.gyroscopic_feedforward; });
+    flag("frame.drag_feedforward", [](ControllerSettings& s) -> bool& { return s.frame.drag_feedforward; });
+    flag("frame.fuselage_feedforward", [](ControllerSettings& s) -> bool& { return s.frame.fuselage_feedforward; });
+    add("allocation.tilt_ref_limit_deg", 0.0, 20.0, "deg", true, false,
+        [](ControllerSettings& s, double v) { s.allocation.tilt_ref_limit_rad = v * kDegToRad; });
+    add("allocation.min_frame_thrust_fraction", 0.0, 0.9, "", false, false,
+        [](ControllerSettings& s, double v) { s.allocation.min_frame_thrust_fraction = v; });
+    add("allocation.joint_correction_passes", 0.0, 5.0, "", false, true,
+        [](ControllerSettings& s, double v) { s.allocation.joint_correction_passes = static_cast<int>(std::lround(v)); });
+    add("mixer.thrust_min_N", 0.0, 1.0, "N", false, false,
+        [](ControllerSettings& s, double v) { s.mixer.thrust_min_N = v; });
+    return t;
+  }();
+  return table;
+}
+
+const GainEntry* find_gain(const std::string& name) {
+  for (const GainEntry& e : gain_table())
+    if (e.field.name == name) return &e;
+  return nullptr;
+}
+
+// ---------------------------------------------------------------------------------------
+// The parser. Errors are thrown as ParseError inside and caught in load_scenario.
+
+struct ParseError {
+  std::string message;
+};
+
+bool is_name(const std::string& s) {
+  if (s.empty() || s.size() > kMaxNameLength) return false;
+  for (char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+std::string trim(const std::string& s) {
+  const char* ws = " \t\r\n";
+  const std::size_t b = s.find_first_not_of(ws);
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(ws) - b + 1);
+}
+
+std::vector<std::string> split_ws(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+// A decimal number, fully consumed, finite. No hex, no inf/nan spelled out.
+bool parse_number(const std::string& text, double* v) {
+  if (text.empty()) return false;
+  for (char c : text)
+    if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return false;
+  if (!std::isfinite(x)) return false;  // overflow gives inf
+  *v = x;
+  return true;
+}
+
+std::string join(std::initializer_list<const char*> names) {
+  std::string s;
+  for (const char* n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+  return s;
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const tinyxml2::XMLElement* e, const std::string& field, const std::string& problem,
+                         const std::string& allowed) const {
+    std::string msg = file_;
+    if (e != nullptr && e->GetLineNum() > 0) msg += ":" + std::to_string(e->GetLineNum());
+    msg += ": " + field + ": " + problem;
+    if (!allowed.empty()) msg += "; allowed: " + allowed;
+    throw ParseError{msg};
+  }
+
+  static std::string field(const tinyxml2::XMLElement* e, const char* attr) {
+    return std::string(e->Name()) + "/" + attr;
+  }
+
+  // Unknown attributes are errors.
+  void check_attributes(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+      bool known = false;
+      for (const char* n : allowed) known = known || std::strcmp(n, a->Name()) == 0;
+      if (!known)
+        fail(e, field(e, a->Name()), "unknown attribute",
+             allowed.size() == 0 ? std::string("no attributes") : join(allowed));
+    }
+  }
+
+  // Children must be elements of the given names (comments are fine; text is not).
+  void check_children(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const {
+    for (const tinyxml2::XMLNode* n = e->FirstChild(); n != nullptr; n = n->NextSibling()) {
+      if (n->ToComment() != nullptr) continue;
+      if (const tinyxml2::XMLText* t = n->ToText()) {
+        if (trim(t->Value() ? t->Value() : "").empty()) continue;
+        fail(e, e->Name(), "unexpected text \"" + trim(t->Value()).substr(0, 40) + "\"",
+             allowed.size() == 0 ? std::string("no content") : "elements " + join(allowed));
+      }
+      const tinyxml2::XMLElement* c = n->ToElement();
+      if (c == nullptr) fail(e, e->Name(), "unexpected XML node", "elements " + join(allowed));
+      bool known = false;
+      for (const char* name : allowed) known = known || std::strcmp(name, c->Name()) == 0;
+      if (!known)
+        fail(c, std::string(e->Name()) + "/" + c->Name(), "unknown element",
+             allowed.size() == 0 ? std::string("no child elements") : join(allowed));
+    }
+  }
+
+  // At most one child of that name; nullptr if none.
+  const tinyxml2::XMLElement* single(const tinyxml2::XMLElement* parent, const char* name) const {
+    const tinyxml2::XMLElement* c = parent->FirstChildElement(name);
+    if (c != nullptr && c->NextSiblingElement(name) != nullptr)
+      fail(c->NextSiblingElement(name), std::string(parent->Name()) + "/" + name,
+           "element given more than once (first at line " + std::to_string(c->GetLineNum()) + ")", "at most one");
+    return c;
+  }
+
+  static const char* text_of(const tinyxml2::XMLElement* e, const char* attr) { return e->Attribute(attr); }
+
+  void require(const tinyxml2::XMLElement* e, const char* attr, const std::string& what) const {
+    if (e->Attribute(attr) == nullptr) fail(e, field(e, attr), "missing (required)", what);
+  }
+
+  // A scalar in a range; false (and *v untouched) if the attribute is absent.
+  bool number(const tinyxml2::XMLElement* e, const char* attr, const Range& r, double* v) const {
+    const char* raw = e->Attribute(attr);
+    if (raw == nullptr) return false;
+    const std::string text = trim(raw);
+    double x = 0.0;
+    if (!parse_number(text, &x))
+      fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a finite number", r.text());
+    if (!r.contains(x)) fail(e, field(e, attr), text + " is out of range", r.text());
+    *v = x;
+    return true;
+  }
+
+  // n numbers separated by whitespace, each in the range.
+  bool vector(const tinyxml2::XMLElement* e, const char* attr, std::size_t n, const Range& r, double* v) const {
+    const char* raw = e->Attribute(attr);
+    if (raw == nullptr) return false;
+    const std::string allowed = std::to_string(n) + " numbers, each in " + r.text();
+    const std::vector<std::string> words = split_ws(raw);
+    if (words.size() != n)
+      fail(e, field(e, attr),
+           "\"" + std::string(raw) + "\" has " + std::to_string(words.size()) + " numbers, not " + std::to_string(n),
+           allowed);
+    std::vector<double> tmp(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string where = " (component " + std::to_string(i + 1) + " of \"" + std::string(raw) + "\")";
+      if (!parse_number(words[i], &tmp[i])) fail(e, field(e, attr), "\"" + words[i] + "\" is not a finite number" + where, allowed);
+      if (!r.contains(tmp[i])) fail(e, field(e, attr), words[i] + " is out of range" + where, allowed);
+    }
+    for (std::size_t i = 0; i < n; ++i) v[i] = tmp[i];
+    return true;
+  }
+
+  bool vec3(const tinyxml2::XMLElement* e, const char* attr, const Range& r, Vec3* v) const {
+    double tmp[3];
+    if (!vector(e, attr, 3, r, tmp)) return false;
+    *v = Vec3(tmp[0], tmp[1], tmp[2]);
+    return true;
+  }
+
+  bool array6(const tinyxml2::XMLElement* e, const char* attr, const Range& r, std::array<double, 6>* v) const {
+    return vector(e, attr, 6, r, v->data());
+  }
+
+  bool boolean(const tinyxml2::XMLElement* e, const char* attr, bool* v) const {
+    const char* raw = e->Attribute(attr);
+    if (raw == nullptr) return false;
+    const std::string text = trim(raw);
+    if (text == "true") *v = true;
+    else if (text == "false") *v = false;
+    else fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a boolean", "true, false");
+    return true;
+  }
+
+  // One of the listed words; returns its index, or -1 if absent.
+  int choice(const tinyxml2::XMLElement* e, const char* attr, std::initializer_list<const char*> words) const {
+    const char* raw = e->Attribute(attr);
+    if (raw == nullptr) return -1;
+    const std::string text = trim(raw);
+    int i = 0;
+    for (const char* w : words) {
+      if (text == w) return i;
+      ++i;
+    }
+    fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a known value", join(words));
+  }
+
+  bool name(const tinyxml2::XMLElement* e, const char* attr, std::string* v) const {
+    const char* raw = e->Attribute(attr);
+    if (raw == nullptr) return false;
+    if (!is_name(raw))
+      fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a valid name",
+           "1 to " + std::to_string(kMaxNameLength) + " characters of [a-z0-9_]");
+    *v = raw;
+    return true;
+  }
+
+  void parse(const tinyxml2::XMLDocument& doc, Scenario* s);
+
+ private:
+  void parse_model(const tinyxml2::XMLElement* root, const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_simulation(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_initial(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_reference(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_controller(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_imperfections(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_push(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void keyframes(const tinyxml2::XMLElement* list, const char* child, std::vector<control::Keyframe>* out,
+                 const std::function<control::Vec3(const tinyxml2::XMLElement*)>& value) const;
+
+  std::string file_;
+};
+
+const Range kPosition = closed(-1000.0, 1000.0, "m");
+const Range kDuration = left_open(0.0, 3600.0, "s");
+const Range kRate = left_open(0.0, 10000.0, "Hz");
+const Range kTime = at_least(0.0, "s");
+
+void Parser::parse(const tinyxml2::XMLDocument& doc, Scenario* s) {
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr) fail(nullptr, "scenario", "no root element", "<scenario name=\"...\"> ... </scenario>");
+  if (std::strcmp(root->Name(), "scenario") != 0)
+    fail(root, root->Name(), "the root element must be <scenario>", "scenario");
+  check_attributes(root, {"name", "description"});
+  check_children(root, {"model", "simulation", "vehicle", "imperfections", "initial", "reference", "controller", "push",
+                        "expect"});
+  require(root, "name", "1 to " + std::to_string(kMaxNameLength) + " characters of [a-z0-9_]");
+  name(root, "name", &s->name);
+  if (const char* d = root->Attribute("description")) s->description = d;
+
+  // The named imperfect set; <imperfections> overrides parts of it.
+  s->imperfections = plugin::imperfect_vehicle();
+
+  parse_model(root, single(root, "model"), s);
+  const tinyxml2::XMLElement* sim = single(root, "simulation");
+  if (sim != nullptr) parse_simulation(sim, s);
+  if (const tinyxml2::XMLElement* e = single(root, "vehicle")) {
+    check_attributes(e, {"variant"});
+    check_children(e, {});
+    const int v = choice(e, "variant", {"nominal", "imperfect"});
+    if (v >= 0) s->variant = v == 0 ? VehicleVariant::kNominal : VehicleVariant::kImperfect;
+  }
+  if (const tinyxml2::XMLElement* e = single(root, "imperfections")) parse_imperfections(e, s);
+  if (const tinyxml2::XMLElement* e = single(root, "initial")) parse_initial(e, s);
+  const tinyxml2::XMLElement* ref = single(root, "reference");
+  if (ref == nullptr)
+    fail(root, "scenario/reference", "missing (required)", "one <reference> with one path element");
+  parse_reference(ref, s);
+  const tinyxml2::XMLElement* ctl = single(root, "controller");
+  if (ctl != nullptr) parse_controller(ctl, s);
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement("push"); e; e = e->NextSiblingElement("push"))
+    parse_push(e, s);
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement("expect"); e; e = e->NextSiblingElement("expect"))
+    parse_expect(e, s);
+
+  // A loop cannot run faster than the physics (checked here: the timestep and the rates may
+  // come from different elements, or from the defaults).
+  const double physics_hz = 1.0 / s->timestep_s;
+  const std::pair<const char*, double> rates[3] = {{"position_rate", s->controller.position_rate_hz},
+                                                   {"attitude_rate", s->controller.attitude_rate_hz},
+                                                   {"frame_rate", s->controller.frame_rate_hz}};
+  for (const auto& [attr, hz] : rates) {
+    if (hz * s->timestep_s > 1.0 + 1e-9) {
+      const bool written = ctl != nullptr && ctl->Attribute(attr) != nullptr;
+      fail(written ? ctl : (sim != nullptr ? sim : root), std::string("controller/") + attr,
+           fmt(hz) + " Hz" + (written ? "" : " (default)") + " is faster than the physics (1/timestep = " +
+               fmt(physics_hz) + " Hz)",
+           left_open(0.0, std::min(10000.0, physics_hz), "Hz").text());
+    }
+  }
+}
+
+void Parser::parse_model(const tinyxml2::XMLElement* root, const tinyxml2::XMLElement* e, Scenario* s) const {
+  std::string file = "../models/scene.xml";
+  const std::string allowed = "an existing, readable MJCF file (relative paths: from the scenario file's directory)";
+  if (e != nullptr) {
+    check_attributes(e, {"file"});
+    check_children(e, {});
+    if (const char* f = e->Attribute("file")) {
+      file = f;
+      if (trim(file).empty()) fail(e, "model/file", "empty path", allowed);
+    }
+  }
+  fs::path p(file);
+  if (p.is_relative()) {
+    fs::path dir = fs::path(file_).parent_path();
+    p = dir / p;
+  }
+  p = p.lexically_normal();
+  const tinyxml2::XMLElement* where = e != nullptr ? e : root;
+  std::error_code ec;
+  if (!fs::exists(p, ec)) fail(where, "model/file", "model file " + p.string() + " does not exist", allowed);
+  if (!fs::is_regular_file(p, ec)) fail(where, "model/file", "model file " + p.string() + " is not a regular file", allowed);
+  std::ifstream in(p, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    fail(where, "model/file", "model file " + p.string() + " cannot be read (" + std::strerror(err) + ")", allowed);
+  }
+  s->model_path = p.string();
+}
+
+void Parser::parse_simulation(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"duration", "timestep", "trace_rate", "settle_time"});
+  check_children(e, {});
+  number(e, "duration", kDuration, &s->duration_s);
+  number(e, "timestep", closed(1e-5, 0.01, "s"), &s->timestep_s);
+  number(e, "trace_rate", kRate, &s->trace_rate_hz);
+  const Range settle{0.0, s->duration_s, false, true, "s (below the duration)"};
+  if (!number(e, "settle_time", settle, &s->settle_time_s) && !settle.contains(s->settle_time_s))
+    fail(e, "simulation/settle_time", fmt(s->settle_time_s) + " is out of range", settle.text());
+  const double steps = s->duration_s / s->timestep_s;
+  if (steps > kMaxSteps)
+    fail(e, e->Attribute("duration") ? "simulation/duration" : "simulation/timestep",
+         "absurd size: " + fmt(s->duration_s) + " s at " + fmt(s->timestep_s) + " s is " + fmt(steps) + " steps",
+         "duration / timestep <= " + fmt(kMaxSteps) + " steps");
+}
+
+void Parser::parse_imperfections(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"com_offset", "C_L_scale", "C_T_scale", "motor_tau_scale"});
+  check_children(e, {});
+  vec3(e, "com_offset", closed(-0.1, 0.1, "m"), &s->imperfections.fuselage_com_offset_m);
+  const Range scale = left_open(0.0, 10.0, "");
+  array6(e, "C_L_scale", scale, &s->imperfections.C_L_scale);
+  array6(e, "C_T_scale", scale, &s->imperfections.C_T_scale);
+  array6(e, "motor_tau_scale", scale, &s->imperfections.motor_tau_scale);
+}
+
+void Parser::parse_initial(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"position", "attitude", "velocity", "on_ground", "rotors_at_hover"});
+  check_children(e, {});
+  vec3(e, "position", kPosition, &s->initial_position_W);
+  double att[3];
+  if (vector(e, "attitude", 3, closed(-360.0, 360.0, "deg"), att)) {
+    // Roll and pitch have the tighter range; vector() checked the common one.
+    for (int i = 0; i < 2; ++i)
+      if (std::fabs(att[i]) > 90.0)
+        fail(e, "initial/attitude", fmt(att[i]) + (i == 0 ? " (roll)" : " (pitch)") + " is out of range",
+             "roll, pitch in [-90, 90] deg, yaw in [-360, 360] deg");
+    s->initial_euler_rad = Vec3(att[0], att[1], att[2]) * kDegToRad;
+  }
+  vec3(e, "velocity", closed(-50.0, 50.0, "m/s"), &s->initial_velocity_W);
+  boolean(e, "on_ground", &s->start_on_ground);
+  boolean(e, "rotors_at_hover", &s->start_rotors_at_hover);
+}
+
+void Parser::keyframes(const tinyxml2::XMLElement* list, const char* child, std::vector<control::Keyframe>* out,
+                       const std::function<control::Vec3(const tinyxml2::XMLElement*)>& value) const {
+  check_attributes(list, {});
+  out->clear();
+  for (const tinyxml2::XMLElement* k = list->FirstChildElement(child); k; k = k->NextSiblingElement(child)) {
+    control::Keyframe kf;
+    require(k, "t", kTime.text());
+    number(k, "t", kTime, &kf.t_s);
+    if (!out->empty() && !(kf.t_s > out->back().t_s))
+      fail(k, field(k, "t"), fmt(kf.t_s) + " is not after the previous " + child + "'s " + fmt(out->back().t_s),
+           "strictly increasing times >= 0 s");
+    kf.value = value(k);
+    out->push_back(kf);
+  }
+  if (out->empty())
+    fail(list, std::string(list->Name()) + "/" + child, "no <" + std::string(child) + "> given", "at least one");
+}
+
+void Parser::parse_reference(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {});
+  check_children(e, {"setpoint", "circle", "line", "figure_eight", "waypoints", "attitude"});
+  control::ReferenceSpec& r = s->reference;
+  const tinyxml2::XMLElement* path = nullptr;
+  for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::strcmp(c->Name(), "attitude") == 0) continue;
+    if (path != nullptr)
+      fail(c, std::string("reference/") + c->Name(),
+           "a second path element (the first is <" + std::string(path->Name()) + "> at line " +
+               std::to_string(path->GetLineNum()) + ")",
+           "exactly one of setpoint, circle, line, figure_eight, waypoints");
+    path = c;
+  }
+  if (path == nullptr)
+    fail(e, "reference", "no path element", "exactly one of setpoint, circle, line, figure_eight, waypoints");
+
+  const std::string kind = path->Name();
+  const tinyxml2::XMLElement* p = path;
+  if (kind == "setpoint") {
+    r.path = control::PathType::kSetpoint;
+    check_attributes(p, {"position"});
+    check_children(p, {});
+    vec3(p, "position", kPosition, &r.setpoint_W);
+  } else if (kind == "circle" || kind == "figure_eight") {
+    const bool circle = kind == "circle";
+    r.path = circle ? control::PathType::kCircle : control::PathType::kFigureEight;
+    const char* size_attr = circle ? "radius" : "size";
+    if (circle) check_attributes(p, {"center", "radius", "period", "phase"});
+    else check_attributes(p, {"center", "size", "period", "phase"});
+    check_children(p, {});
+    vec3(p, "center", kPosition, &r.center_W);
+    number(p, size_attr, left_open(0.0, 100.0, "m"), &r.radius_m);
+    double period = 0.0;
+    if (number(p, "period", kDuration, &period)) r.angular_rate_rad_s = 2.0 * kPi / period;
+    double phase = 0.0;
+    if (number(p, "phase", closed(-360.0, 360.0, "deg"), &phase)) r.phase_rad = phase * kDegToRad;
+  } else if (kind == "line") {
+    r.path = control::PathType::kLine;
+    check_attributes(p, {"from", "to", "start", "duration"});
+    check_children(p, {});
+    vec3(p, "from", kPosition, &r.from_W);
+    vec3(p, "to", kPosition, &r.to_W);
+    number(p, "start", kTime, &r.t_start_s);
+    number(p, "duration", kDuration, &r.duration_s);
+  } else {  // waypoints
+    r.path = control::PathType::kWaypoints;
+    check_children(p, {"waypoint"});
+    keyframes(p, "waypoint", &r.waypoints, [this](const tinyxml2::XMLElement* k) -> Vec3 {
+      check_attributes(k, {"t", "position"});
+      check_children(k, {});
+      require(k, "position", "3 numbers, each in " + kPosition.text());
+      Vec3 v = Vec3::Zero();
+      vec3(k, "position", kPosition, &v);
+      return v;
+    });
+  }
+
+  if (const tinyxml2::XMLElement* a = single(e, "attitude")) {
+    check_children(a, {"key"});
+    keyframes(a, "key", &r.attitude, [this](const tinyxml2::XMLElement* k) -> Vec3 {
+      check_attributes(k, {"t", "roll", "pitch", "yaw"});
+      check_children(k, {});
+      double roll = 0.0, pitch = 0.0, yaw = 0.0;
+      number(k, "roll", closed(-90.0, 90.0, "deg"), &roll);
+      number(k, "pitch", closed(-90.0, 90.0, "deg"), &pitch);
+      number(k, "yaw", closed(-360.0, 360.0, "deg"), &yaw);
+      return Vec3(roll * kDegToRad, pitch * kDegToRad, yaw * kDegToRad);
+    });
+  }
+}
+
+void Parser::parse_controller(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"position_rate", "attitude_rate", "frame_rate", "mixer", "paper_k"});
+  check_children(e, {"gain"});
+  ControllerSettings& c = s->controller;
+  number(e, "position_rate", kRate, &c.position_rate_hz);
+  number(e, "attitude_rate", kRate, &c.attitude_rate_hz);
+  number(e, "frame_rate", kRate, &c.frame_rate_hz);
+  const int mode = choice(e, "mixer", {"exact", "paper"});
+  if (mode >= 0) c.mixer.mode = mode == 0 ? control::MixerMode::kExact : control::MixerMode::kPaper;
+  number(e, "paper_k", left_open(0.0, 10.0, ""), &c.mixer.paper_k);
+
+  std::map<std::string, int> seen;  // name -> line
+  for (const tinyxml2::XMLElement* g = e->FirstChildElement("gain"); g; g = g->NextSiblingElement("gain")) {
+    check_attributes(g, {"name", "value"});
+    check_children(g, {});
+    require(g, "name", "a name from gain_fields() (dualhex-sim --help, scenarios/README.md)");
+    const std::string gname = g->Attribute("name");
+    const GainEntry* entry = find_gain(gname);
+    if (entry == nullptr)
+      fail(g, "gain/name", "unknown gain \"" + gname + "\"", "a name from gain_fields() (dualhex-sim --help, scenarios/README.md)");
+    if (seen.count(gname) != 0)
+      fail(g, "gain/name", "gain \"" + gname + "\" given twice (first at line " + std::to_string(seen[gname]) + ")",
+           "each gain at most once");
+    seen[gname] = g->GetLineNum();
+    const Range r = range_of(entry->field);
+    std::string allowed = r.text() + (entry->field.integer ? ", whole numbers" : "");
+    require(g, "value", allowed);
+    const std::string text = trim(g->Attribute("value"));
+    double v = 0.0;
+    if (!parse_number(text, &v))
+      fail(g, "gain/value", "\"" + text + "\" is not a finite number (gain " + gname + ")", allowed);
+    if (!r.contains(v)) fail(g, "gain/value", text + " is out of range for " + gname, allowed);
+    if (entry->field.integer && v != std::floor(v))
+      fail(g, "gain/value", text + " is not a whole number (gain " + gname + ")", allowed);
+    entry->set(c, v);
+    s->gain_overrides[gname] = v;
+  }
+}
+
+void Parser::parse_push(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"start", "duration", "force", "torque"});
+  check_children(e, {});
+  Push p;
+  number(e, "start", kTime, &p.t_start_s);
+  require(e, "duration", kDuration.text());
+  number(e, "duration", kDuration, &p.duration_s);
+  vec3(e, "force", closed(-100.0, 100.0, "N"), &p.force_W_N);
+  vec3(e, "torque", closed(-10.0, 10.0, "N m"), &p.torque_W_Nm);
+  s->pushes.push_back(p);
+}
+
+void Parser::parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"metric", "max", "min", "max_imperfect", "min_imperfect"});
+  check_children(e, {});
+  Expectation x;
+  x.line = e->GetLineNum();
+  require(e, "metric", "a metric name of [a-z0-9_] (see the summary section of README)");
+  name(e, "metric", &x.metric);
+  double v = 0.0;
+  if (number(e, "max", any_finite(), &v)) x.max = v;
+  if (number(e, "min", any_finite(), &v)) x.min = v;
+  if (number(e, "max_imperfect", any_finite(), &v)) x.max_imperfect = v;
+  if (number(e, "min_imperfect", any_finite(), &v)) x.min_imperfect = v;
+  if (!x.max && !x.min) fail(e, "expect/max", "neither max nor min given", "at least one of max, min");
+  if (x.max && x.min && *x.min > *x.max)
+    fail(e, "expect/min", fmt(*x.min) + " is above max " + fmt(*x.max), "min <= max");
+  if (x.max_imperfect && x.min_imperfect && *x.min_imperfect > *x.max_imperfect)
+    fail(e, "expect/min_imperfect", fmt(*x.min_imperfect) + " is above max_imperfect " + fmt(*x.max_imperfect),
+         "min_imperfect <= max_imperfect");
+  s->expectations.push_back(x);
+}
+
+}  // namespace
+
+const std::vector<GainField>& gain_fields() {
+  static const std::vector<GainField> fields = [] {
+    std::vector<GainField> f;
+    for (const GainEntry& e : gain_table()) f.push_back(e.field);
+    return f;
+  }();
+  return fields;
+}
+
+bool set_gain(control::ControllerSettings& s, const std::string& name, double value) {
+  const GainEntry* e = find_gain(name);
+  if (e == nullptr) return false;
+  e->set(s, value);
+  return true;
+}
+
+bool load_scenario(const std::string& path, Scenario* out, std::string* error) {
+  std::string scratch;
+  if (error == nullptr) error = &scratch;
+  try {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      *error = path + ": cannot read scenario file: " + std::strerror(EISDIR);
+      return false;
+    }
+    errno = 0;
+    std::FILE* fp = std::fopen(path.c_str(), "rb");
+    if (fp == nullptr) {
+      *error = path + ": cannot read scenario file: " + std::strerror(errno);
+      return false;
+    }
+    tinyxml2::XMLDocument doc;
+    errno = 0;
+    const tinyxml2::XMLError rc = doc.LoadFile(fp);
+    const int read_errno = errno;
+    std::fclose(fp);
+    if (rc == tinyxml2::XML_ERROR_FILE_READ_ERROR || rc == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
+        rc == tinyxml2::XML_ERROR_FILE_NOT_FOUND) {
+      *error = path + ": cannot read scenario file: " + std::strerror(read_errno != 0 ? read_errno : EIO);
+      return false;
+    }
+    if (rc != tinyxml2::XML_SUCCESS) {
+      std::string msg = path;
+      if (doc.ErrorLineNum() > 0) msg += ":" + std::to_string(doc.ErrorLineNum());
+      msg += ": malformed XML: ";
+      msg += doc.ErrorStr() ? doc.ErrorStr() : doc.ErrorName();
+      *error = msg;
+      return false;
+    }
+    Scenario s;
+    s.file = path;
+    Parser(path).parse(doc, &s);
+    if (out != nullptr) *out = std::move(s);
+    return true;
+  } catch (const ParseError& e) {
+    *error = e.message;
+  } catch (const std::exception& e) {
+    *error = path + ": internal error while reading the scenario: " + e.what();
+  } catch (...) {
+    *error = path + ": internal error while reading the scenario";
+  }
+  return false;
+}
+
+}  // namespace dualhex::runner

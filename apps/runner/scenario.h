@@ -1,0 +1,84 @@
+// A scenario: what to fly, on which vehicle, with which controller settings, and what
+// counts as a pass. Read from an XML file (scenarios/README.md documents the format).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dualhex/controller/controller.h"
+#include "dualhex/controller/reference.h"
+#include "dualhex/plugin/imperfections.h"
+
+namespace dualhex::runner {
+
+// An external push, applied through xfrc_applied on the fuselage at its centre of mass.
+struct Push {
+  double t_start_s = 0.0;
+  double duration_s = 0.0;
+  control::Vec3 force_W_N = control::Vec3::Zero();
+  control::Vec3 torque_W_Nm = control::Vec3::Zero();
+};
+
+// One pass/fail criterion: metric <= max (or >= min), with a separate limit for the
+// imperfect vehicle where the file gives one.
+struct Expectation {
+  std::string metric;            // a key of the summary's "metrics"
+  std::optional<double> max;     // nominal vehicle
+  std::optional<double> min;
+  std::optional<double> max_imperfect;  // imperfect vehicle; falls back to max
+  std::optional<double> min_imperfect;
+  int line = 0;                  // line in the scenario file (for messages)
+};
+
+enum class VehicleVariant { kNominal, kImperfect };
+
+struct Scenario {
+  std::string name;               // <scenario name="...">
+  std::string file;               // path of the scenario file as given
+  std::string model_path;         // resolved: relative paths are relative to the scenario file
+  double duration_s = 10.0;
+  double timestep_s = 0.001;      // overrides the model's option timestep
+  double trace_rate_hz = 100.0;   // rows of trace.csv per simulated second
+  double settle_time_s = 0.0;     // metrics start after this time
+  std::string description;
+
+  // Initial state: composite centre of mass position (m) and fuselage attitude (deg in the
+  // file, rad here); on_ground places the feet on the floor below that x, y.
+  control::Vec3 initial_position_W = control::Vec3(0.0, 0.0, 1.0);
+  control::Vec3 initial_euler_rad = control::Vec3::Zero();
+  control::Vec3 initial_velocity_W = control::Vec3::Zero();
+  bool start_on_ground = false;
+  bool start_rotors_at_hover = true;  // rotor speeds at hover for an airborne start
+
+  control::ReferenceSpec reference;
+  control::ControllerSettings controller;  // defaults, then the file's overrides
+  std::map<std::string, double> gain_overrides;  // as written, for the summary
+
+  VehicleVariant variant = VehicleVariant::kNominal;  // the command line may override
+  plugin::Imperfections imperfections;                // used when variant is kImperfect
+
+  std::vector<Push> pushes;
+  std::vector<Expectation> expectations;
+};
+
+// Reads a scenario file. On any error (missing or unreadable file, malformed XML, unknown
+// element or attribute, wrong type, NaN/inf, out-of-range value) returns false and sets
+// *error to "FILE:LINE: FIELD: what is wrong; allowed: RANGE".
+bool load_scenario(const std::string& path, Scenario* out, std::string* error);
+
+// The names load_scenario accepts as controller gain overrides (e.g. "body.kp_position.x"),
+// each with its allowed range; used by --help and by the parser.
+struct GainField {
+  std::string name;
+  double min, max;
+  std::string unit;
+  bool min_exclusive = false;  // the range is (min, max] rather than [min, max]
+  bool integer = false;        // whole numbers only (0/1 for the on/off switches)
+};
+const std::vector<GainField>& gain_fields();
+// Sets a gain by name; false if the name is unknown.
+bool set_gain(control::ControllerSettings& s, const std::string& name, double value);
+
+}  // namespace dualhex::runner

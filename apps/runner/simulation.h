@@ -1,0 +1,80 @@
+// One simulated flight: the model with the plugin attached, the controller, the scenario's
+// initial state and pushes, stepped by the caller. dualhex-sim and dualhex-render both run
+// flights through this class, so they simulate exactly the same thing.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "dualhex/plugin/vehicle_plugin.h"
+#include "runner/scenario.h"
+
+namespace dualhex::runner {
+
+// What the trace and the metrics record at one instant (SI; angles in radians here).
+struct Sample {
+  double t_s = 0.0;
+  control::Vec3 p_W, v_W, euler_rad;
+  control::Vec3 ref_p_W, ref_euler_rad;
+  std::array<double, 4> tilt_rad{};      // top roll, top pitch, bottom roll, bottom pitch (hinge angles)
+  std::array<double, 4> tilt_ref_rad{};
+  std::array<double, 6> omega_rad_s{};   // rotor speeds
+  std::array<double, 6> thrust_N{};      // applied this step: C_L w^2 of the lagged speed
+  std::array<double, 6> u{};             // commanded ESC input
+  std::array<double, 2> rotor_axis_tilt_rad{};  // angle of each frame's axis from world vertical
+  double thrust_sum_N = 0.0;
+  double lateral_scale = 1.0, torque_scale = 1.0;
+  bool attitude_ref_clamped = false, mixer_saturated = false;
+};
+
+struct Divergence {
+  double t_s = 0.0;
+  std::string cause;
+};
+
+class Simulation {
+ public:
+  // Loads the model, attaches the plugin and the controller, applies the variant's
+  // imperfections, sets the initial state. nullptr and *error on bad input.
+  static std::unique_ptr<Simulation> create(const Scenario& sc, VehicleVariant variant, std::string* error);
+  ~Simulation();
+
+  const mjModel* model() const { return m_; }
+  mjData* data() { return d_; }
+  const mjData* data() const { return d_; }
+  const Scenario& scenario() const { return sc_; }
+  VehicleVariant variant() const { return variant_; }
+  const plugin::VehiclePlugin& plugin() const { return *plugin_; }
+  const control::Controller& controller() const { return *controller_; }
+  double time() const { return d_->time; }
+  long total_steps() const;
+
+  // One physics step (pushes applied first). False once the run diverged.
+  bool step();
+  const std::optional<Divergence>& divergence() const { return divergence_; }
+
+  // The state at the current time, with derived quantities refreshed (runs mj_forward, which
+  // the controller's time scheduling makes harmless: the step that follows computes the same).
+  Sample sample();
+
+ private:
+  Simulation() = default;
+  void set_initial_state();
+  void apply_pushes();
+  bool check_divergence();
+
+  Scenario sc_;
+  VehicleVariant variant_ = VehicleVariant::kNominal;
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  std::unique_ptr<plugin::VehiclePlugin> plugin_;
+  std::unique_ptr<plugin::Registration> registration_;
+  std::shared_ptr<const control::Controller> controller_;
+  std::optional<Divergence> divergence_;
+};
+
+}  // namespace dualhex::runner

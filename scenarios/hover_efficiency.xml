@@ -1,0 +1,13 @@
+<!-- The paper's central claim at hover: all six rotors thrust straight up and sum to m g,
+     no internal cancellation. Issue 3 (nominal): thrust sum within 0.1 % of m g, every rotor
+     axis vertical within 0.1 deg. -->
+<scenario name="hover_efficiency" description="Steady hover: thrust sum equals m g, rotor axes vertical">
+  <simulation duration="8" timestep="0.001" trace_rate="100" settle_time="4"/>
+  <initial position="0 0 1.5" attitude="1 -1 0"/>
+  <reference>
+    <setpoint position="0 0 1.5"/>
+  </reference>
+  <expect metric="hover_thrust_ratio" min="0.999" max="1.001"/>
+  <expect metric="rotor_axis_tilt_max_deg" max="0.1"/>
+  <expect metric="position_max_m" max="0.001"/>
+</scenario>

@@ -1,0 +1,13 @@
+<!-- Full actuation: a 2 m sideways move in 3 s (quintic profile, peak 1.3 m/s^2) with the
+     fuselage held level. Issue 3: roll and pitch within 0.2 deg (nominal), 0.5 deg (imperfect)
+     throughout. -->
+<scenario name="level_translation" description="2 m sideways in 3 s, fuselage level">
+  <simulation duration="7" timestep="0.001" trace_rate="100" settle_time="0"/>
+  <initial position="0 0 1.5"/>
+  <reference>
+    <line from="0 0 1.5" to="0 2 1.5" start="1" duration="3"/>
+  </reference>
+  <expect metric="roll_pitch_max_deg" max="0.2" max_imperfect="0.5"/>
+  <expect metric="final_position_error_m" max="0.005"/>
+  <expect metric="hinge_limit_time_s" max="0"/>
+</scenario>

@@ -1,0 +1,12 @@
+<!-- Disturbance rejection: a 2 N sideways push for 0.5 s (through xfrc_applied) during hover.
+     Issue 3: back within 10 mm 3 s after the push ends. -->
+<scenario name="push_recovery" description="2 N sideways push for 0.5 s during hover">
+  <simulation duration="6.5" timestep="0.001" trace_rate="100" settle_time="0"/>
+  <initial position="0 0 1.5"/>
+  <reference>
+    <setpoint position="0 0 1.5"/>
+  </reference>
+  <push start="3" duration="0.5" force="0 2 0"/>
+  <expect metric="final_position_error_m" max="0.010"/>
+  <expect metric="roll_pitch_max_deg" max="1" max_imperfect="1.5"/>
+</scenario>

@@ -1,0 +1,16 @@
+<!-- Full actuation: hover at a fixed point with the fuselage rolled -10 deg (the frames
+     tilt +10 deg to keep the thrust vertical). Issue 3: position error <= 5 mm after settling. -->
+<scenario name="tilted_hover_roll" description="Hover at a point with the fuselage rolled -10 deg">
+  <simulation duration="10" timestep="0.001" trace_rate="100" settle_time="5"/>
+  <initial position="0 0 1.5"/>
+  <reference>
+    <setpoint position="0 0 1.5"/>
+    <attitude>
+      <key t="0.5" roll="0" pitch="0" yaw="0"/>
+      <key t="2.5" roll="-10" pitch="0" yaw="0"/>
+    </attitude>
+  </reference>
+  <expect metric="position_max_m" max="0.005"/>
+  <expect metric="attitude_max_deg" max="0.1" max_imperfect="0.5"/>
+  <expect metric="hinge_limit_time_s" max="0"/>
+</scenario>

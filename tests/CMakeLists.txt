@@ -1,0 +1,32 @@
+# Unit and scenario tests, run by ctest (scripts/test.sh).
+function(dualhex_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${DUALHEX_TEST_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE DUALHEX_SOURCE_DIR="${DUALHEX_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The controller's tests see Eigen and the controller only: if a controller header ever
+# includes MuJoCo, this target stops compiling (the include path is not there).
+set(DUALHEX_TEST_LIBS dualhex_controller)
+
+set(DUALHEX_TEST_LIBS dualhex_plugin mujoco::mujoco Eigen3::Eigen)
+dualhex_add_test(model_test model_test.cc)
+
+set(DUALHEX_TEST_LIBS dualhex_runner)
+dualhex_add_test(scenario_parser_test scenario_parser_test.cc)
+
+# Scenario regression runs: every scenario in scenarios/ flown on the nominal and on the
+# imperfect vehicle (plugin/README.md), each a ctest test that passes when dualhex-sim
+# exits 0 (every expectation of the scenario holds).
+file(GLOB DUALHEX_SCENARIOS RELATIVE ${DUALHEX_SOURCE_DIR}/scenarios ${DUALHEX_SOURCE_DIR}/scenarios/*.xml)
+foreach(file ${DUALHEX_SCENARIOS})
+  get_filename_component(name ${file} NAME_WE)
+  foreach(variant nominal imperfect)
+    add_test(NAME scenario.${name}.${variant}
+      COMMAND dualhex-sim run ${DUALHEX_SOURCE_DIR}/scenarios/${file}
+              --out ${CMAKE_BINARY_DIR}/scenario_runs/${name}.${variant} --vehicle ${variant} --quiet)
+    set_tests_properties(scenario.${name}.${variant} PROPERTIES TIMEOUT 300 LABELS scenario)
+  endforeach()
+endforeach()

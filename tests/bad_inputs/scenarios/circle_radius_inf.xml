@@ -1,0 +1,5 @@
+<!-- bad input: infinite circle radius -->
+<scenario name="bad">
+  <model file="../../../models/scene.xml"/>
+  <reference><circle radius="inf"/></reference>
+</scenario>

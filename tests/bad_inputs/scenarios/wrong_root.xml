@@ -1,0 +1,2 @@
+<!-- bad input: root element is not <scenario> -->
+<simulation duration="5"/>
