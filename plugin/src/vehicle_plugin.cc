@@ -57,12 +57,17 @@ mjtNum VehiclePlugin::act_gain(const mjModel*, const mjData* d, int actuator) co
 }
 
 void VehiclePlugin::passive(const mjModel* m, mjData* d) const {
+  // The controller runs first, here: MuJoCo calls mjcb_passive before mjcb_control, and the
+  // spin-up reaction below needs this instant's command. Run later (mjcb_control only), the
+  // reaction would use whatever command the previous mj_forward left in d->ctrl, so an extra
+  // mj_forward at the same time would change the next step (tests/plugin_test.cc guards it).
+  // Position and velocity stages are complete at this point, which is all the controller reads.
+  control(m, d);
   if (!vehicle_.gyroscopic || vehicle_.rotor_inertia_kgm2 == 0.0) return;
   // Each rotor carries spin momentum h = spin I_r w z_F. Turning it with the frame (w_F x h)
   // and spinning it up (I_r dw/dt z_F) takes a torque the rotor's reaction returns to the frame:
-  // tau_F = -w_F x h - spin I_r (dw/dt) z_F. dw/dt is the motor model at the current command
-  // (the value mjcb_act_dyn will return for this state, except on a step where the controller
-  // changes the command, which reaches the reaction one step later).
+  // tau_F = -w_F x h - spin I_r (dw/dt) z_F, with dw/dt the motor model at the current command,
+  // the same value mjcb_act_dyn returns for this state.
   for (int f = 0; f < 2; ++f) {
     const int b = vehicle_.frame(f).body;
     const Vec3 w_F_W(d->cvel[6 * b], d->cvel[6 * b + 1], d->cvel[6 * b + 2]);  // angular part, world axes

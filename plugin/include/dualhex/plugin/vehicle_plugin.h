@@ -1,7 +1,9 @@
 // The dual-frame hexacopter inside MuJoCo's step: rotor dynamics (activation = rotor speed),
 // thrust (actuator gain C_L w), drag torque (actuator gear), the reaction torques of the
-// spinning rotors (gyroscopic and spin-up, added in mjcb_passive), and the controller run in
-// mjcb_control at its own rates.
+// spinning rotors (gyroscopic and spin-up, added in mjcb_passive), and the controller at its
+// own rates. The controller runs at the start of mjcb_passive (position and velocity stages
+// done; velocity-stage *sensordata* not yet), so the reactions see this instant's command;
+// mjcb_control calls it again, which does nothing new (loops are scheduled by d->time).
 //
 // One VehiclePlugin serves one mjModel and any number of mjData of it; it holds no evolving
 // state (that lives in mjData::userdata and act), so copied mjData continue bit for bit and

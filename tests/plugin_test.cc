@@ -1,0 +1,794 @@
+// Known-answer tests of the MuJoCo 2.2.2 plugin (plugin/): the rotor wrench against
+// DESIGN.md's exact composite wrench, momentum balance, hover, the signs, the motor/ESC
+// model, the gyroscopic and spin-up reactions, thread safety, determinism of copied
+// mjData, and the validation of bad models. Every tolerance states its reason.
+//
+// MuJoCo errors throw and warnings fail the test through test_util.h's handlers, which are
+// installed before main(). The tests deliberately do NOT call
+// plugin::install_error_handlers(): it would replace the failing warning handler with one
+// that only counts. Each test also checks d->warning (ExpectNoWarnings).
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dualhex/controller/controller.h"
+#include "dualhex/controller/geometry.h"
+#include "dualhex/controller/reference.h"
+#include "dualhex/plugin/rotor_model.h"
+#include "dualhex/plugin/vehicle_model.h"
+#include "dualhex/plugin/vehicle_plugin.h"
+#include "test_util.h"
+
+namespace {
+
+namespace control = dualhex::control;
+namespace plugin = dualhex::plugin;
+using dualhex::test::DataPtr;
+using dualhex::test::ExpectNoWarnings;
+using dualhex::test::LoadModel;
+using dualhex::test::LoadModelFromString;
+using dualhex::test::MakeData;
+using dualhex::test::ModelPtr;
+using dualhex::test::ReadSourceFile;
+using dualhex::test::SourcePath;
+
+using Mat3 = Eigen::Matrix3d;
+using Vec3 = Eigen::Vector3d;
+using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+using Rotors = std::array<double, 6>;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+Mat3 ToMat3(const mjtNum* m9) { return Eigen::Map<const RowMat3>(m9); }
+Vec3 ToVec3(const mjtNum* v) { return Vec3(v[0], v[1], v[2]); }
+
+// A model with its plugin registered and one mjData. Members are destroyed in reverse
+// order: the data, then the registration, then the plugin, then the model.
+struct Sim {
+  ModelPtr m;
+  std::unique_ptr<plugin::VehiclePlugin> p;
+  std::unique_ptr<plugin::Registration> reg;
+  DataPtr d;
+  const plugin::VehicleModel& v() const { return p->vehicle(); }
+};
+
+// Loads `path` (or `xml` if given), lets `edit` change the compiled model before the
+// plugin reads it, creates and registers the plugin, makes the data.
+std::unique_ptr<Sim> MakeSim(const std::string& path, const std::function<void(mjModel*)>& edit = {}) {
+  auto s = std::make_unique<Sim>();
+  s->m = LoadModel(path);
+  if (!s->m) return nullptr;
+  if (edit) edit(s->m.get());
+  std::string error;
+  s->p = plugin::VehiclePlugin::create(s->m.get(), &error);
+  EXPECT_NE(s->p, nullptr) << error;
+  if (!s->p) return nullptr;
+  s->reg = std::make_unique<plugin::Registration>(s->m.get(), s->p.get());
+  s->d = MakeData(s->m.get());
+  s->p->init_data(s->d.get());
+  return s;
+}
+
+std::string ScenePath() { return SourcePath("models/scene.xml"); }
+
+void SetRotorSpeeds(Sim& s, const Rotors& w) {
+  for (int i = 0; i < 6; ++i) s.d->act[s.v().rotor_ids[i].act_adr] = w[i];
+}
+// Commands that hold each rotor at its speed (u = w / w_max).
+void SetHoldingCommands(Sim& s, const Rotors& w) {
+  for (int i = 0; i < 6; ++i) s.d->ctrl[s.v().rotor_ids[i].actuator] = w[i] / s.v().rotors[i].omega_max_rad_s;
+}
+// Hinge angles in radians: top roll, top pitch, bottom roll, bottom pitch.
+void SetTilts(Sim& s, const std::array<double, 4>& a) {
+  s.d->qpos[s.v().top.roll_qpos] = a[0];
+  s.d->qpos[s.v().top.pitch_qpos] = a[1];
+  s.d->qpos[s.v().bottom.roll_qpos] = a[2];
+  s.d->qpos[s.v().bottom.pitch_qpos] = a[3];
+}
+void SetFuselagePose(Sim& s, const Vec3& pos, const Eigen::Quaterniond& q) {
+  double* qp = s.d->qpos + s.v().root_qpos;
+  for (int k = 0; k < 3; ++k) qp[k] = pos[k];
+  qp[3] = q.w(), qp[4] = q.x(), qp[5] = q.y(), qp[6] = q.z();
+}
+
+// Linear acceleration of the vehicle's composite centre of mass, world axes. At zero
+// velocity the bias term d/dt(J) qvel vanishes, so a = J_com qacc exactly.
+Vec3 ComAcceleration(const Sim& s) {
+  std::vector<mjtNum> jac(3 * s.m->nv);
+  mj_jacSubtreeCom(s.m.get(), s.d.get(), jac.data(), s.v().fuselage_body);
+  Vec3 a = Vec3::Zero();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < s.m->nv; ++c) a[r] += jac[r * s.m->nv + c] * s.d->qacc[c];
+  return a;
+}
+
+double TotalMass(const Sim& s) { return s.m->body_subtreemass[s.v().fuselage_body]; }
+
+// Thrust of rotor i at speed w as the model defines it: C_L (actuator gainprm[0]) w^2.
+Rotors Thrusts(const Sim& s, const Rotors& w) {
+  Rotors f;
+  for (int i = 0; i < 6; ++i) f[i] = s.m->actuator_gainprm[mjNGAIN * s.v().rotor_ids[i].actuator] * w[i] * w[i];
+  return f;
+}
+
+// The wrench the actuators apply, about point `c` in world axes, computed site by site
+// from actuator_force and the 6-component gear in the rotor site's frame. Optionally only
+// the thrust moments about the rotor's frame pivot (thrust_about_pivot_W).
+struct WorldWrench {
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  Vec3 frame_rotor_moment[2] = {Vec3::Zero(), Vec3::Zero()};  // sum (site - pivot) x f, per frame
+};
+WorldWrench ActuatorWrenchFromSites(const Sim& s, const Vec3& c) {
+  WorldWrench w;
+  for (int i = 0; i < 6; ++i) {
+    const int a = s.v().rotor_ids[i].actuator, site = s.v().rotor_ids[i].site;
+    const Mat3 R = ToMat3(s.d->site_xmat + 9 * site);
+    const double* g = s.m->actuator_gear + 6 * a;
+    const double F = s.d->actuator_force[a];
+    const Vec3 f = F * (R * Vec3(g[0], g[1], g[2]));
+    const Vec3 t = F * (R * Vec3(g[3], g[4], g[5]));
+    const Vec3 x = ToVec3(s.d->site_xpos + 3 * site);
+    w.force += f;
+    w.moment += (x - c).cross(f) + t;
+    const int fb = s.v().frame(plugin::VehicleModel::frame_of_rotor(i)).body;
+    w.frame_rotor_moment[plugin::VehicleModel::frame_of_rotor(i)] += (x - ToVec3(s.d->xpos + 3 * fb)).cross(f);
+  }
+  return w;
+}
+
+// |a - b| <= rel * |b| (+ a floor for expected values that are exactly zero).
+void ExpectNear(const Vec3& a, const Vec3& b, double rel, double abs_floor, const std::string& what) {
+  EXPECT_LE((a - b).norm(), rel * b.norm() + abs_floor)
+      << what << "\n  got      " << a.transpose() << "\n  expected " << b.transpose();
+}
+
+// ---------------------------------------------------------------------------------------
+// 1. The wrench the rotors apply equals DESIGN.md's exact composite wrench.
+
+struct WrenchCase {
+  Rotors w;
+  std::array<double, 4> tilt_deg;
+  Eigen::Quaterniond q_WB;
+};
+
+TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
+  auto s = MakeSim(ScenePath(), [](mjModel* m) { m->opt.gravity[0] = m->opt.gravity[1] = m->opt.gravity[2] = 0; });
+  ASSERT_NE(s, nullptr);
+  s->p->mutable_vehicle().gyroscopic = false;  // isolate thrust + drag
+  const control::VehicleParams params = plugin::controller_params_from_model(s->m.get(), s->v());
+  const Eigen::Quaterniond tilted(Eigen::AngleAxisd(0.7, Vec3(0.3, -0.5, 0.8).normalized()));
+  const std::vector<WrenchCase> cases = {
+      {{1500, 1680, 1860, 2040, 2220, 2400}, {0, 0, 0, 0}, Eigen::Quaterniond::Identity()},
+      {{2400, 2220, 2040, 1860, 1680, 1500}, {10, -5, -15, 20}, Eigen::Quaterniond::Identity()},
+      {{1500, 2400, 1700, 2300, 1900, 2100}, {-20, 20, 20, -20}, Eigen::Quaterniond::Identity()},
+      {{1750, 1600, 2350, 1550, 2250, 1950}, {-7, -13, 3, 11}, tilted},
+      {{1800, 1800, 1800, 2200, 2200, 2200}, {20, 0, -20, 0}, tilted},
+  };
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const WrenchCase& c = cases[k];
+    SCOPED_TRACE("case " + std::to_string(k));
+    mj_resetData(s->m.get(), s->d.get());
+    s->p->init_data(s->d.get());
+    SetFuselagePose(*s, Vec3(0.4, -0.3, 2.0), c.q_WB);
+    const std::array<double, 4> tilt = {c.tilt_deg[0] * kDeg, c.tilt_deg[1] * kDeg, c.tilt_deg[2] * kDeg,
+                                        c.tilt_deg[3] * kDeg};
+    SetTilts(*s, tilt);
+    SetRotorSpeeds(*s, c.w);
+    mj_forward(s->m.get(), s->d.get());
+
+    const Mat3 R_WB = ToMat3(s->d->xmat + 9 * s->v().fuselage_body);
+    const Mat3 R_BT = control::frame_rotation(tilt[0], tilt[1]);
+    const Mat3 R_BBf = control::frame_rotation(tilt[2], tilt[3]);
+    // Preconditions (1e-12: rotation matrices built two ways, round-off only): MuJoCo
+    // composes the two hinges as R = Rx(phi) Ry(theta), and the fuselage origin is the
+    // composite centre of mass at any tilt (frame centres of mass on their pivots).
+    EXPECT_LE((R_WB.transpose() * ToMat3(s->d->xmat + 9 * s->v().top.body) - R_BT).norm(), 1e-12);
+    EXPECT_LE((R_WB.transpose() * ToMat3(s->d->xmat + 9 * s->v().bottom.body) - R_BBf).norm(), 1e-12);
+    const Vec3 com = ToVec3(s->d->subtree_com + 3 * s->v().fuselage_body);
+    const Vec3 origin = ToVec3(s->d->xpos + 3 * s->v().fuselage_body);
+    EXPECT_LE((com - origin).norm(), 1e-12);
+
+    // Thrust = C_L w^2 exactly (gain C_L w times activation w): 1e-14 relative, round-off.
+    const Rotors f = Thrusts(*s, c.w);
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(s->d->actuator_force[s->v().rotor_ids[i].actuator], f[i], 1e-14 * f[i]) << "rotor " << i + 1;
+
+    const control::Wrench expected = control::composite_rotor_wrench_B(params, R_BT, R_BBf, f);
+
+    // View 1: actuator by actuator from the sites. 1e-9 relative: both sides are exact
+    // formulas evaluated in double precision (terms of size h F ~ 2 N m, round-off 1e-15).
+    const WorldWrench sites = ActuatorWrenchFromSites(*s, com);
+    ExpectNear(R_WB.transpose() * sites.force, expected.force_B, 1e-9, 1e-12, "force from sites");
+    ExpectNear(R_WB.transpose() * sites.moment, expected.torque_B, 1e-9, 1e-12, "moment from sites");
+
+    // View 2: MuJoCo's generalized actuator force on the free joint. In 2.2.2 the three
+    // translational dofs are world axes, so qfrc_actuator[0..2] is the world force; the
+    // three rotational dofs are the fuselage's local axes, so qfrc_actuator[3..5] is the
+    // moment about the joint anchor (the fuselage origin = composite CoM) in B.
+    const double* qf = s->d->qfrc_actuator + s->v().root_dof;
+    ExpectNear(ToVec3(qf), R_WB * expected.force_B, 1e-9, 1e-12, "qfrc_actuator force (world)");
+    ExpectNear(ToVec3(qf + 3), expected.torque_B, 1e-9, 1e-12, "qfrc_actuator moment (B)");
+
+    // At zero tilt the paper's body-level model (eq. 7) is the part that reaches the
+    // fuselage: the total minus each frame's own rotor-thrust moments about its pivot.
+    // 1e-12 absolute: moments of order 1 N m, exact formulas, round-off only.
+    if (c.tilt_deg == std::array<double, 4>{0, 0, 0, 0}) {
+      const Vec3 F_t = control::frame_thrust_B(R_BT, {f[0], f[1], f[2]});
+      const Vec3 F_b = control::frame_thrust_B(R_BBf, {f[3], f[4], f[5]});
+      const Vec3 fuselage_part =
+          R_WB.transpose() * (sites.moment - sites.frame_rotor_moment[0] - sites.frame_rotor_moment[1]);
+      const Vec3 body = control::body_moment_paper_B(params, F_t, F_b);
+      EXPECT_LE((fuselage_part - body).norm(), 1e-12) << fuselage_part.transpose() << " vs " << body.transpose();
+    }
+    ExpectNoWarnings(s->d.get());
+  }
+
+  // Equal thrusts within each frame at zero tilt: the frames' own moments vanish and the
+  // whole moment is eq. (7): (0, 0, kappa (T_b - T_t)). 1e-12 absolute, round-off.
+  mj_resetData(s->m.get(), s->d.get());
+  s->p->init_data(s->d.get());
+  const Rotors w = {1700, 1700, 1700, 2300, 2300, 2300};
+  SetRotorSpeeds(*s, w);
+  mj_forward(s->m.get(), s->d.get());
+  const Rotors f = Thrusts(*s, w);
+  const Vec3 F_t(0, 0, f[0] + f[1] + f[2]), F_b(0, 0, f[3] + f[4] + f[5]);
+  const Vec3 body = control::body_moment_paper_B(params, F_t, F_b);
+  EXPECT_LE((ToVec3(s->d->qfrc_actuator + s->v().root_dof + 3) - body).norm(), 1e-12);
+  EXPECT_NEAR(body.z(), 0.016 * (F_b.z() - F_t.z()), 1e-15);
+  ExpectNoWarnings(s->d.get());
+}
+
+// ---------------------------------------------------------------------------------------
+// 2. Momentum balance in free flight: m a_com = F_t + F_b + m g.
+
+TEST(PluginDynamics, MomentumBalanceInFreeFlight) {
+  auto s = MakeSim(ScenePath());
+  ASSERT_NE(s, nullptr);
+  ASSERT_DOUBLE_EQ(s->m->opt.gravity[2], -9.8);
+  const Vec3 g = ToVec3(s->m->opt.gravity);
+  const std::vector<WrenchCase> cases = {
+      {{1500, 1680, 1860, 2040, 2220, 2400}, {0, 0, 0, 0}, Eigen::Quaterniond::Identity()},
+      {{2400, 2220, 2040, 1860, 1680, 1500}, {10, -5, -15, 19}, Eigen::Quaterniond::Identity()},
+      {{1500, 2400, 1700, 2300, 1900, 2100}, {-19, 18, 17, -19},
+       Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vec3(1, 2, -0.5).normalized()))},
+  };
+  const double M = TotalMass(*s);
+  EXPECT_NEAR(M, 0.8, 1e-12);  // DESIGN.md's m (sum of the three inertial masses)
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const WrenchCase& c = cases[k];
+    SCOPED_TRACE("case " + std::to_string(k));
+    mj_resetData(s->m.get(), s->d.get());
+    s->p->init_data(s->d.get());
+    SetFuselagePose(*s, Vec3(0, 0, 2.0), c.q_WB);  // 2 m up: no contact
+    const std::array<double, 4> tilt = {c.tilt_deg[0] * kDeg, c.tilt_deg[1] * kDeg, c.tilt_deg[2] * kDeg,
+                                        c.tilt_deg[3] * kDeg};
+    SetTilts(*s, tilt);
+    SetRotorSpeeds(*s, c.w);
+    SetHoldingCommands(*s, c.w);
+    mj_forward(s->m.get(), s->d.get());
+    ASSERT_EQ(s->d->ncon, 0);
+    const Mat3 R_WB = ToMat3(s->d->xmat + 9 * s->v().fuselage_body);
+    const Rotors f = Thrusts(*s, c.w);
+    const Vec3 F_t = control::frame_thrust_B(control::frame_rotation(tilt[0], tilt[1]), {f[0], f[1], f[2]});
+    const Vec3 F_b = control::frame_thrust_B(control::frame_rotation(tilt[2], tilt[3]), {f[3], f[4], f[5]});
+    const Vec3 expected = R_WB * (F_t + F_b) / M + g;
+    // 1e-6 relative: qacc comes from a factorised mass matrix and the constraint solver
+    // (joint limits are not active below 20 deg; their forces would be internal anyway).
+    ExpectNear(ComAcceleration(*s), expected, 1e-6, 0.0, "composite CoM acceleration");
+    ExpectNoWarnings(s->d.get());
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// 3. Hover: six equal rotors at sqrt(m g / 6 / C_L), zero tilt.
+
+TEST(PluginDynamics, HoverAtEqualRotorSpeeds) {
+  auto s = MakeSim(ScenePath());
+  ASSERT_NE(s, nullptr);
+  const double M = TotalMass(*s), g = 9.8;
+  const double C_L = s->v().rotors[0].C_L;
+  const double w = std::sqrt(M * g / 6.0 / C_L);
+  SetFuselagePose(*s, Vec3(0, 0, 1.0), Eigen::Quaterniond::Identity());
+  const Rotors ws = {w, w, w, w, w, w};
+  SetRotorSpeeds(*s, ws);
+  SetHoldingCommands(*s, ws);
+  mj_forward(s->m.get(), s->d.get());
+  ASSERT_EQ(s->d->ncon, 0);
+  double sum = 0.0;
+  for (int i = 0; i < 6; ++i) sum += s->d->actuator_force[s->v().rotor_ids[i].actuator];
+  // 1e-12 relative: six products C_L w^2 with w from a square root, round-off only. All
+  // six thrust straight up and sum to m g: no internal cancellation.
+  EXPECT_NEAR(sum, M * g, 1e-12 * M * g);
+  // 1e-6 m/s^2: the residual of m g - sum f is ~1e-15 N; the solver adds no more.
+  EXPECT_LT(ComAcceleration(*s).norm(), 1e-6);
+  // Everything balanced: no dof accelerates (1e-6, same reason).
+  for (int i = 0; i < s->m->nv; ++i) EXPECT_NEAR(s->d->qacc[i], 0.0, 1e-6) << "dof " << i;
+  ExpectNoWarnings(s->d.get());
+}
+
+// ---------------------------------------------------------------------------------------
+// 4. Signs.
+
+TEST(PluginDynamics, Signs) {
+  auto s = MakeSim(ScenePath());
+  ASSERT_NE(s, nullptr);
+  const double M = TotalMass(*s), g = 9.8, C_L = s->v().rotors[0].C_L;
+  const double w = std::sqrt(M * g / 6.0 / C_L);
+  auto setup = [&](const Rotors& ws, const std::array<double, 4>& tilt) {
+    mj_resetData(s->m.get(), s->d.get());
+    s->p->init_data(s->d.get());
+    SetFuselagePose(*s, Vec3(0, 0, 1.0), Eigen::Quaterniond::Identity());
+    SetTilts(*s, tilt);
+    SetRotorSpeeds(*s, ws);
+    SetHoldingCommands(*s, ws);
+    mj_forward(s->m.get(), s->d.get());
+    ASSERT_EQ(s->d->ncon, 0);
+  };
+  // (a) Top rotors spin counter-clockwise seen from above, so their reaction on the vehicle
+  // is clockwise (-z): faster top rotors (w + 200) and slower bottom ones (w - 200) yaw the
+  // fuselage clockwise seen from above: angular acceleration about world z < 0. Fuselage at
+  // identity orientation, so the free joint's local z is world z.
+  setup({w + 200, w + 200, w + 200, w - 200, w - 200, w - 200}, {0, 0, 0, 0});
+  const double yaw_acc = s->d->qacc[s->v().root_dof + 5];
+  EXPECT_LT(yaw_acc, 0.0);
+  // Magnitude: the whole vehicle turns as one body about z (no yaw freedom in the hinges):
+  // kappa (T_b - T_t) / Izz. 1e-6 relative (solver).
+  const double dT = 3 * C_L * ((w - 200) * (w - 200) - (w + 200) * (w + 200));
+  EXPECT_NEAR(yaw_acc, 0.016 * dT / 0.0024, 1e-6 * std::fabs(0.016 * dT / 0.0024));
+  // (b) Positive top pitch (+5 deg) tilts the top thrust axis toward +x (n = (sin th, ...)):
+  // the CoM accelerates toward +x, by T_t sin(5 deg) / m (1e-6 relative, solver).
+  setup({w, w, w, w, w, w}, {0, 5 * kDeg, 0, 0});
+  const Vec3 ab = ComAcceleration(*s);
+  EXPECT_GT(ab.x(), 0.0);
+  EXPECT_NEAR(ab.x(), 3 * C_L * w * w * std::sin(5 * kDeg) / M, 1e-6 * ab.x());
+  // (c) Positive top roll (+5 deg): n_y = -sin(phi) cos(theta) < 0: toward -y.
+  setup({w, w, w, w, w, w}, {5 * kDeg, 0, 0, 0});
+  const Vec3 ac = ComAcceleration(*s);
+  EXPECT_LT(ac.y(), 0.0);
+  EXPECT_NEAR(ac.y(), -3 * C_L * w * w * std::sin(5 * kDeg) / M, 1e-6 * std::fabs(ac.y()));
+  ExpectNoWarnings(s->d.get());
+}
+
+// ---------------------------------------------------------------------------------------
+// 5. Motor and ESC step responses, integrated by MuJoCo (Euler on the activation).
+
+// Steps all six rotors from w0 with command u (held), at dt = 1e-4, gravity 0, 2 m up;
+// returns rotor 1's speed after each step (index 0 = w0 at t = 0).
+std::vector<double> StepResponse(Sim& s, double w0, double u, int steps) {
+  mj_resetData(s.m.get(), s.d.get());
+  s.p->init_data(s.d.get());
+  SetFuselagePose(s, Vec3(0, 0, 2.0), Eigen::Quaterniond::Identity());
+  const Rotors ws = {w0, w0, w0, w0, w0, w0};
+  SetRotorSpeeds(s, ws);
+  for (int i = 0; i < 6; ++i) s.d->ctrl[s.v().rotor_ids[i].actuator] = u;
+  std::vector<double> out{w0};
+  const int adr = s.v().rotor_ids[0].act_adr;
+  for (int n = 0; n < steps; ++n) {
+    mj_step(s.m.get(), s.d.get());
+    for (int i = 1; i < 6; ++i) EXPECT_EQ(s.d->act[s.v().rotor_ids[i].act_adr], s.d->act[adr]);
+    out.push_back(s.d->act[adr]);
+  }
+  return out;
+}
+
+// Time (linear interpolation between steps) at which w first crosses `level`.
+double CrossingTime(const std::vector<double>& w, double level, double dt) {
+  for (size_t n = 1; n < w.size(); ++n)
+    if ((w[n - 1] - level) * (w[n] - level) <= 0.0 && w[n] != w[n - 1])
+      return dt * ((n - 1) + (level - w[n - 1]) / (w[n] - w[n - 1]));
+  return -1.0;
+}
+
+TEST(PluginRotor, OpenLoopStepResponse) {
+  constexpr double dt = 1e-4;
+  auto s = MakeSim(ScenePath(), [](mjModel* m) {
+    m->opt.timestep = dt;
+    m->opt.gravity[2] = 0;
+    for (int a = 0; a < m->nu; ++a) m->actuator_dynprm[mjNDYN * a + 2] = 0.0;  // open loop
+  });
+  ASSERT_NE(s, nullptr);
+  const plugin::RotorParams r = s->v().rotors[0];
+  ASSERT_EQ(r.tau_closed_loop_s, 0.0);
+  const double w_max = r.omega_max_rad_s, level = 1.0 - std::exp(-1.0);
+  // Expected: the first-order time constant. 2 %: Euler at dt reaches 1 - 1/e at
+  // tau - dt/2 (0.25 % of 20 ms), plus the interpolation.
+  struct Case { double w0, w1, tau; const char* name; };
+  for (const Case& c : {Case{1000, 2000, r.tau_up_s, "spin-up 1000->2000"}, Case{1000, 2600, r.tau_up_s, "spin-up 1000->2600"},
+                        Case{2000, 1000, r.tau_down_s, "spin-down 2000->1000"},
+                        Case{2600, 1000, r.tau_down_s, "spin-down 2600->1000"}}) {
+    const auto w = StepResponse(*s, c.w0, c.w1 / w_max, 1000);
+    const double t63 = CrossingTime(w, c.w0 + level * (c.w1 - c.w0), dt);
+    std::cout << "[ measured ] " << c.name << ": t63 = " << t63 * 1e3 << " ms (tau " << c.tau * 1e3 << " ms)\n";
+    EXPECT_NEAR(t63, c.tau, 0.02 * c.tau) << c.name;
+  }
+  ExpectNoWarnings(s->d.get());
+}
+
+TEST(PluginRotor, ClosedLoopEscStepResponse) {
+  constexpr double dt = 1e-4;
+  auto s = MakeSim(ScenePath(), [](mjModel* m) {
+    m->opt.timestep = dt;
+    m->opt.gravity[2] = 0;
+  });
+  ASSERT_NE(s, nullptr);
+  const plugin::RotorParams r = s->v().rotors[0];
+  ASSERT_EQ(r.tau_closed_loop_s, 0.006);
+  const double w_max = r.omega_max_rad_s;
+  // Small step (1800 -> 1850): the ESC loop is not limited by the motor ((50)/6 ms is far
+  // below (2600 - 1800)/20 ms), so 63 % at tau_cl = 6 ms. 2 %: Euler's -dt/2 is 0.8 %.
+  const auto small = StepResponse(*s, 1800, 1850 / w_max, 500);
+  const double t63 = CrossingTime(small, 1800 + (1.0 - std::exp(-1.0)) * 50, dt);
+  std::cout << "[ measured ] closed loop 1800->1850: t63 = " << t63 * 1e3 << " ms\n";
+  EXPECT_NEAR(t63, 0.006, 0.02 * 0.006);
+  // Large step (0 -> 2600): full throttle limits it, slope (w_max - w)/tau_up: initially
+  // w_max / tau_up = 130000 rad/s^2. Measured over the first step; 1 %: Euler's first
+  // step is exactly the initial slope.
+  const auto large = StepResponse(*s, 0, 1.0, 10);
+  const double slope = (large[1] - large[0]) / dt;
+  std::cout << "[ measured ] closed loop 0->2600: initial slope = " << slope << " rad/s^2\n";
+  EXPECT_NEAR(slope, w_max / r.tau_up_s, 0.01 * w_max / r.tau_up_s);
+  ExpectNoWarnings(s->d.get());
+}
+
+// ---------------------------------------------------------------------------------------
+// 6. Gyroscopic and spin-up reaction torques (qfrc_passive).
+
+// Expected generalized force of the rotors' reaction torques, tau_F = -w_F x h - spin I_r
+// sum(dw/dt) z_F with h = spin I_r sum(w) z_F, for the state in s (fuselage rate in B in
+// qvel[3..5], hinge rates), computed from the hinge kinematics (not from cvel), and mapped
+// with the frames' rotational Jacobians.
+std::vector<double> ExpectedReactionForce(const Sim& s, const Rotors& w, const Rotors& u) {
+  const double* qpos = s.d->qpos;
+  const double* qvel = s.d->qvel;
+  const Mat3 R_WB = ToMat3(s.d->xmat + 9 * s.v().fuselage_body);
+  const Vec3 w_B = ToVec3(qvel + s.v().root_dof + 3);
+  std::vector<double> out(s.m->nv, 0.0);
+  std::vector<mjtNum> jacr(3 * s.m->nv);
+  const double I_r = s.v().rotor_inertia_kgm2;
+  for (int f = 0; f < 2; ++f) {
+    const plugin::FrameIds& fr = s.v().frame(f);
+    const double phi = qpos[fr.roll_qpos], th = qpos[fr.pitch_qpos];
+    const double spin = f == 0 ? 1.0 : -1.0;  // top counter-clockwise
+    // Frame rate: fuselage rate + roll rate about B's x + pitch rate about Rx(phi) y.
+    const Vec3 w_F_B = w_B + qvel[fr.roll_dof] * Vec3::UnitX() +
+                       qvel[fr.pitch_dof] * (Eigen::AngleAxisd(phi, Vec3::UnitX()) * Vec3::UnitY());
+    const Vec3 w_F_W = R_WB * w_F_B;
+    const Vec3 z_F_W = R_WB * control::frame_rotation(phi, th) * Vec3::UnitZ();
+    double wsum = 0.0, dwsum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      wsum += w[3 * f + k];
+      dwsum += plugin::rotor_acceleration(s.v().rotors[3 * f + k], w[3 * f + k], u[3 * f + k]);
+    }
+    const Vec3 h = spin * I_r * wsum * z_F_W;
+    const Vec3 tau = -w_F_W.cross(h) - spin * I_r * dwsum * z_F_W;
+    mj_jacBody(s.m.get(), s.d.get(), nullptr, jacr.data(), fr.body);
+    for (int c = 0; c < s.m->nv; ++c)
+      for (int r = 0; r < 3; ++r) out[c] += jacr[r * s.m->nv + c] * tau[r];
+  }
+  return out;
+}
+
+TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
+  auto s = MakeSim(ScenePath(), [](mjModel* m) { m->opt.gravity[2] = 0; });
+  ASSERT_NE(s, nullptr);
+  ASSERT_TRUE(s->v().gyroscopic);
+  ASSERT_EQ(s->v().rotor_inertia_kgm2, 4e-6);
+  const Rotors w = {1700, 1900, 2100, 1600, 2000, 2300};
+  Rotors hold, full;
+  for (int i = 0; i < 6; ++i) hold[i] = w[i] / 2600.0, full[i] = 1.0;
+  struct Case {
+    const char* name;
+    std::array<double, 4> tilt_deg;
+    std::array<double, 6> rates;  // fuselage w_B (3), top roll, bottom pitch, top pitch
+    Rotors u;
+    bool spin_up_dominant;
+  };
+  const std::vector<Case> cases = {
+      {"top roll rate 1 rad/s, holding", {0, 0, 0, 0}, {0, 0, 0, 1, 0, 0}, hold, false},
+      {"tilted, hinge and fuselage rates, holding", {5, -8, -12, 15}, {0.3, -0.2, 0.5, 1, -0.7, 0.4}, hold, false},
+      {"spin-up only (u = 1, at rest)", {7, 3, -4, -9}, {0, 0, 0, 0, 0, 0}, full, true},
+      {"spin-up and rates", {7, 3, -4, -9}, {0.1, 0.2, -0.3, -0.5, 0.6, 0.2}, full, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    mj_resetData(s->m.get(), s->d.get());
+    s->p->init_data(s->d.get());
+    SetFuselagePose(*s, Vec3(0, 0, 2), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vec3(0.2, 1, 0.3).normalized())));
+    SetTilts(*s, {c.tilt_deg[0] * kDeg, c.tilt_deg[1] * kDeg, c.tilt_deg[2] * kDeg, c.tilt_deg[3] * kDeg});
+    for (int k = 0; k < 3; ++k) s->d->qvel[s->v().root_dof + 3 + k] = c.rates[k];
+    s->d->qvel[s->v().top.roll_dof] = c.rates[3];
+    s->d->qvel[s->v().bottom.pitch_dof] = c.rates[4];
+    s->d->qvel[s->v().top.pitch_dof] = c.rates[5];
+    SetRotorSpeeds(*s, w);
+    for (int i = 0; i < 6; ++i) s->d->ctrl[s->v().rotor_ids[i].actuator] = c.u[i];
+
+    s->p->mutable_vehicle().gyroscopic = false;
+    mj_forward(s->m.get(), s->d.get());
+    const std::vector<double> off(s->d->qfrc_passive, s->d->qfrc_passive + s->m->nv);
+    s->p->mutable_vehicle().gyroscopic = true;
+    mj_forward(s->m.get(), s->d.get());
+    // The spin-up rate the plugin uses is the one MuJoCo integrates (act_dot), exactly.
+    for (int i = 0; i < 6; ++i)
+      EXPECT_EQ(s->d->act_dot[s->v().rotor_ids[i].act_adr], plugin::rotor_acceleration(s->v().rotors[i], w[i], c.u[i]));
+    const std::vector<double> expected = ExpectedReactionForce(*s, w, c.u);
+    Eigen::VectorXd got(s->m->nv), exp(s->m->nv);
+    for (int i = 0; i < s->m->nv; ++i) got[i] = s->d->qfrc_passive[i] - off[i], exp[i] = expected[i];
+    // 1e-9 relative: exact formulas; the rates enter through MuJoCo's cvel on one side and
+    // the hinge kinematics on the other, which agree to round-off.
+    EXPECT_GT(exp.norm(), 1e-4);  // not vacuous: |h| ~ 0.02 N m s per frame
+    EXPECT_LE((got - exp).norm(), 1e-9 * exp.norm()) << "got " << got.transpose() << "\nexpected " << exp.transpose();
+    ExpectNoWarnings(s->d.get());
+  }
+  s->p->mutable_vehicle().gyroscopic = true;
+}
+
+// ---------------------------------------------------------------------------------------
+// 7. Two models in two threads give bitwise the results of running them one after the other.
+
+struct Trace {
+  std::vector<double> qpos, qvel, act;
+};
+
+std::shared_ptr<const control::Controller> MakeController(const Sim& s) {
+  return std::make_shared<const control::Controller>(plugin::controller_params_from_model(s.m.get(), s.v()),
+                                                     control::ControllerSettings{});
+}
+
+// Starts hovering at (0, 0, z) with rotors at the hover speed of the model's C_L.
+void StartHovering(Sim& s, double z, const std::array<double, 4>& tilt = {0, 0, 0, 0}) {
+  mj_resetData(s.m.get(), s.d.get());
+  s.p->init_data(s.d.get());
+  SetFuselagePose(s, Vec3(0, 0, z), Eigen::Quaterniond::Identity());
+  SetTilts(s, tilt);
+  Rotors w;
+  for (int i = 0; i < 6; ++i) w[i] = std::sqrt(TotalMass(s) * 9.8 / 6.0 / s.v().rotors[i].C_L);
+  SetRotorSpeeds(s, w);
+  SetHoldingCommands(s, w);
+}
+
+Trace RunSteps(Sim& s, mjData* d, int steps) {
+  for (int n = 0; n < steps; ++n) mj_step(s.m.get(), d);
+  Trace t;
+  t.qpos.assign(d->qpos, d->qpos + s.m->nq);
+  t.qvel.assign(d->qvel, d->qvel + s.m->nv);
+  t.act.assign(d->act, d->act + s.m->na);
+  return t;
+}
+
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST(PluginThreads, TwoModelsInTwoThreadsMatchSequentialRuns) {
+  auto a = MakeSim(ScenePath());
+  auto b = MakeSim(ScenePath(), [](mjModel* m) {
+    for (int k = 0; k < m->nu; ++k) m->actuator_gainprm[mjNGAIN * k] *= 1.1;  // C_L + 10 %
+  });
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  ASSERT_NE(a->v().rotors[0].C_L, b->v().rotors[0].C_L);
+  control::ReferenceSpec ra, rb;
+  ra.setpoint_W = Vec3(0, 0, 1.0);
+  rb.setpoint_W = Vec3(0.3, -0.2, 1.2);
+  a->p->set_controller(MakeController(*a), ra);
+  b->p->set_controller(MakeController(*b), rb);
+  const std::array<double, 4> tilt_b = {3 * kDeg, -2 * kDeg, 0, 4 * kDeg};
+
+  StartHovering(*a, 1.0);
+  const Trace seq_a = RunSteps(*a, a->d.get(), 2000);
+  StartHovering(*b, 1.0, tilt_b);
+  const Trace seq_b = RunSteps(*b, b->d.get(), 2000);
+  ExpectNoWarnings(a->d.get());
+  ExpectNoWarnings(b->d.get());
+  ASSERT_FALSE(SameBits(seq_a.qpos, seq_b.qpos));  // the two runs really differ
+
+  StartHovering(*a, 1.0);
+  StartHovering(*b, 1.0, tilt_b);
+  Trace par_a, par_b;
+  std::thread ta([&] { par_a = RunSteps(*a, a->d.get(), 2000); });
+  std::thread tb([&] { par_b = RunSteps(*b, b->d.get(), 2000); });
+  ta.join();
+  tb.join();
+  // Bitwise: the plugin keeps no state outside mjData and dispatches per model.
+  EXPECT_TRUE(SameBits(par_a.qpos, seq_a.qpos));
+  EXPECT_TRUE(SameBits(par_a.qvel, seq_a.qvel));
+  EXPECT_TRUE(SameBits(par_a.act, seq_a.act));
+  EXPECT_TRUE(SameBits(par_b.qpos, seq_b.qpos));
+  EXPECT_TRUE(SameBits(par_b.qvel, seq_b.qvel));
+  EXPECT_TRUE(SameBits(par_b.act, seq_b.act));
+  // Sanity: both flew (no divergence): within 0.5 m of their setpoints' heights.
+  EXPECT_NEAR(seq_a.qpos[a->v().root_qpos + 2], 1.0, 0.5);
+  EXPECT_NEAR(seq_b.qpos[b->v().root_qpos + 2], 1.2, 0.5);
+  ExpectNoWarnings(a->d.get());
+  ExpectNoWarnings(b->d.get());
+}
+
+// ---------------------------------------------------------------------------------------
+// 8. Copied mjData continue bit for bit; extra mj_forward calls change nothing.
+
+bool SameState(const mjModel* m, const mjData* x, const mjData* y, std::string* what) {
+  auto same = [](const double* a, const double* b, int n) { return std::memcmp(a, b, n * sizeof(double)) == 0; };
+  *what = "";
+  if (!same(x->qpos, y->qpos, m->nq)) *what += " qpos";
+  if (!same(x->qvel, y->qvel, m->nv)) *what += " qvel";
+  if (!same(x->act, y->act, m->na)) *what += " act";
+  if (!same(x->userdata, y->userdata, m->nuserdata)) *what += " userdata";
+  if (!same(x->ctrl, y->ctrl, m->nu)) *what += " ctrl";
+  if (x->time != y->time) *what += " time";
+  return what->empty();
+}
+
+TEST(PluginDeterminism, CopiedDataContinuesBitIdentically) {
+  auto s = MakeSim(ScenePath());
+  ASSERT_NE(s, nullptr);
+  control::ReferenceSpec ref;
+  ref.setpoint_W = Vec3(0, 0, 1.0);
+  s->p->set_controller(MakeController(*s), ref);
+  StartHovering(*s, 1.0);
+  for (int n = 0; n < 500; ++n) mj_step(s->m.get(), s->d.get());
+  DataPtr copy(mj_copyData(nullptr, s->m.get(), s->d.get()));
+  for (int n = 0; n < 1000; ++n) {
+    mj_step(s->m.get(), s->d.get());
+    mj_step(s->m.get(), copy.get());
+  }
+  std::string what;
+  EXPECT_TRUE(SameState(s->m.get(), s->d.get(), copy.get(), &what)) << "differs in" << what;
+  EXPECT_NEAR(s->d->qpos[s->v().root_qpos + 2], 1.0, 0.1);  // it hovers near 1 m
+  ExpectNoWarnings(s->d.get());
+  ExpectNoWarnings(copy.get());
+}
+
+// The controller schedules its loops by d->time, so mj_forward at an instant that was
+// already computed must not change what the next mj_step does (DESIGN.md, "MuJoCo here").
+void CheckExtraForwardCallsChangeNothing(bool gyroscopic) {
+  auto s = MakeSim(ScenePath());
+  ASSERT_NE(s, nullptr);
+  s->p->mutable_vehicle().gyroscopic = gyroscopic;
+  control::ReferenceSpec ref;
+  ref.setpoint_W = Vec3(0.2, 0.1, 1.1);
+  s->p->set_controller(MakeController(*s), ref);
+  StartHovering(*s, 1.0);
+  for (int n = 0; n < 300; ++n) mj_step(s->m.get(), s->d.get());
+
+  // (a) Once: mj_forward twice before one step, then plain steps.
+  {
+    DataPtr plain(mj_copyData(nullptr, s->m.get(), s->d.get()));
+    DataPtr extra(mj_copyData(nullptr, s->m.get(), s->d.get()));
+    mj_forward(s->m.get(), extra.get());
+    mj_forward(s->m.get(), extra.get());
+    mj_step(s->m.get(), plain.get());
+    mj_step(s->m.get(), extra.get());
+    std::string what;
+    double dq = 0.0;
+    for (int i = 0; i < s->m->nv; ++i) dq = std::fmax(dq, std::fabs(plain->qvel[i] - extra->qvel[i]));
+    EXPECT_TRUE(SameState(s->m.get(), plain.get(), extra.get(), &what))
+        << "after one step, differs in" << what << " (max |qvel difference| " << dq << ")";
+    for (int n = 0; n < 500; ++n) {
+      mj_step(s->m.get(), plain.get());
+      mj_step(s->m.get(), extra.get());
+    }
+    EXPECT_TRUE(SameState(s->m.get(), plain.get(), extra.get(), &what)) << "500 steps later, differs in" << what;
+  }
+  // (b) Before every step.
+  {
+    DataPtr plain(mj_copyData(nullptr, s->m.get(), s->d.get()));
+    DataPtr extra(mj_copyData(nullptr, s->m.get(), s->d.get()));
+    for (int n = 0; n < 500; ++n) {
+      mj_forward(s->m.get(), extra.get());
+      mj_forward(s->m.get(), extra.get());
+      mj_step(s->m.get(), plain.get());
+      mj_step(s->m.get(), extra.get());
+    }
+    std::string what;
+    EXPECT_TRUE(SameState(s->m.get(), plain.get(), extra.get(), &what)) << "differs in" << what;
+    ExpectNoWarnings(plain.get());
+    ExpectNoWarnings(extra.get());
+  }
+  ExpectNoWarnings(s->d.get());
+}
+
+// The model as shipped (gyroscopic and spin-up reactions on).
+//
+// KNOWN PLUGIN BUG (fails): MuJoCo 2.2.2 runs mjcb_passive (inside mj_fwdVelocity) before
+// mjcb_control. VehiclePlugin::passive (plugin/src/vehicle_plugin.cc) computes the spin-up
+// reaction from rotor_acceleration(w, d->ctrl), i.e. from the command the PREVIOUS
+// mj_forward's control left in d->ctrl. A plain mj_step therefore uses the command of the
+// previous instant, but after an extra mj_forward at the same instant d->ctrl already holds
+// this instant's command, and the following mj_step applies a different qfrc_passive.
+TEST(PluginDeterminism, ExtraForwardCallsChangeNothing) { CheckExtraForwardCallsChangeNothing(true); }
+
+// Diagnosis of the failure above: with the reaction torques off the same check passes, so
+// the controller's time scheduling is sound and the spin-up term is the cause.
+TEST(PluginDeterminism, ExtraForwardCallsChangeNothingWithoutReactionTorques) {
+  CheckExtraForwardCallsChangeNothing(false);
+}
+
+// ---------------------------------------------------------------------------------------
+// 9. Bad configurations: create() returns null with a message naming the field.
+
+struct BadCase {
+  const char* name;
+  std::vector<std::pair<std::string, std::string>> edits;  // (find, replace), each must match
+  const char* expected;                                    // substring of the message
+};
+
+std::string Replace(std::string text, const std::string& from, const std::string& to, bool* ok) {
+  const size_t at = text.find(from);
+  if (at == std::string::npos) {
+    *ok = false;
+    return text;
+  }
+  return text.replace(at, from.size(), to);
+}
+
+TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
+  const std::string xml = ReadSourceFile("models/dualhex.xml");
+  ASSERT_FALSE(xml.empty());
+  const std::string rotor6 =
+      "    <general name=\"rotor6\" class=\"dualhex\" site=\"rotor6\" gear=\"0 0 1 0 0 0.016\"/>\n";
+  const std::string roll = "        <joint name=\"top_roll\" type=\"hinge\" axis=\"1 0 0\"/>\n";
+  const std::string pitch = "        <joint name=\"top_pitch\" type=\"hinge\" axis=\"0 1 0\"/>\n";
+  const std::vector<BadCase> cases = {
+      {"negative spin-up time constant", {{"dynprm=\"0.020 0.030 0.006\"", "dynprm=\"-0.020 0.030 0.006\""}}, "dynprm[0]"},
+      {"negative spin-down time constant", {{"dynprm=\"0.020 0.030 0.006\"", "dynprm=\"0.020 -0.030 0.006\""}}, "dynprm[1]"},
+      {"negative ESC time constant", {{"dynprm=\"0.020 0.030 0.006\"", "dynprm=\"0.020 0.030 -0.006\""}}, "dynprm[2]"},
+      {"rotor site renamed",
+       {{"<site name=\"rotor3\"", "<site name=\"rotorX\""}, {"site=\"rotor3\"", "site=\"rotorX\""}},
+       "site 'rotor3'"},
+      {"missing actuator", {{rotor6, ""}}, "actuator 'rotor6'"},
+      {"wrong gear sign on a top rotor", {{"site=\"rotor2\" gear=\"0 0 1 0 0 -0.016\"", "site=\"rotor2\" gear=\"0 0 1 0 0 0.016\""}}, "gear[5]"},
+      {"wrong gear sign on a bottom rotor", {{"site=\"rotor5\" gear=\"0 0 1 0 0 0.016\"", "site=\"rotor5\" gear=\"0 0 1 0 0 -0.016\""}}, "gear[5]"},
+      {"thrust not along the site z", {{"site=\"rotor1\" gear=\"0 0 1 0 0 -0.016\"", "site=\"rotor1\" gear=\"1 0 0 0 0 -0.016\""}}, "gear must be"},
+      {"gainprm zero", {{"gainprm=\"3.846153846153846e-7\"", "gainprm=\"0\""}}, "gainprm[0]"},
+      {"actrange not limited", {{"actlimited=\"true\"", "actlimited=\"false\""}}, "actrange"},
+      {"actrange not from zero", {{"actrange=\"0 2600\"", "actrange=\"100 2600\""}}, "actrange"},
+      {"ctrlrange not 0..1", {{"ctrlrange=\"0 1\"", "ctrlrange=\"0 2\""}}, "ctrlrange"},
+      {"dyntype filter", {{"dyntype=\"user\"", "dyntype=\"filter\""}}, "dyntype"},
+      {"joint order swapped", {{roll + pitch, pitch + roll}}, "hinge number"},
+      {"roll axis wrong", {{"name=\"bottom_roll\" type=\"hinge\" axis=\"1 0 0\"", "name=\"bottom_roll\" type=\"hinge\" axis=\"0 0 1\""}}, "axis"},
+      {"joint unlimited", {{"<joint limited=\"true\"", "<joint limited=\"false\""}}, "limited"},
+      {"joint range beyond 90 deg", {{"range=\"-20 20\"", "range=\"-95 95\""}}, "range"},
+      {"rotor inertia negative", {{"data=\"4e-6\"", "data=\"-4e-6\""}}, "dualhex_rotor_inertia"},
+      {"gyroscopic = 2", {{"name=\"dualhex_gyroscopic\" data=\"1\"", "name=\"dualhex_gyroscopic\" data=\"2\""}}, "dualhex_gyroscopic"},
+      {"gyroscopic = 0.5", {{"name=\"dualhex_gyroscopic\" data=\"1\"", "name=\"dualhex_gyroscopic\" data=\"0.5\""}}, "dualhex_gyroscopic"},
+      {"numeric of size 2", {{"data=\"4e-6\"", "data=\"4e-6 1\""}}, "size must be 1"},
+      {"nuserdata too small", {{"nuserdata=\"512\"", "nuserdata=\"8\""}}, "nuserdata"},
+      {"body top_frame renamed", {{"name=\"top_frame\"", "name=\"upper_frame\""}}, "top_frame"},
+      {"body fuselage renamed", {{"name=\"fuselage\" childclass", "name=\"hull\" childclass"}}, "fuselage"},
+  };
+  ASSERT_GE(cases.size(), 12u);
+  for (const BadCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    bool ok = true;
+    std::string edited = xml;
+    for (const auto& [from, to] : c.edits) edited = Replace(edited, from, to, &ok);
+    ASSERT_TRUE(ok) << "an edit did not match models/dualhex.xml";
+    ModelPtr m = LoadModelFromString(edited, "dualhex_bad.xml");
+    ASSERT_NE(m, nullptr) << "the edited model must still compile";
+    std::string error;
+    std::unique_ptr<plugin::VehiclePlugin> p;
+    EXPECT_NO_THROW(p = plugin::VehiclePlugin::create(m.get(), &error));
+    EXPECT_EQ(p, nullptr);
+    EXPECT_NE(error.find(c.expected), std::string::npos) << "message: " << error;
+    std::cout << "[ rejected ] " << c.name << ": " << error << "\n";
+  }
+  // The unedited model is accepted (the table tests the edits, not a broken base).
+  ModelPtr good = LoadModelFromString(xml, "dualhex_good.xml");
+  ASSERT_NE(good, nullptr);
+  std::string error;
+  EXPECT_NE(plugin::VehiclePlugin::create(good.get(), &error), nullptr) << error;
+}
+
+}  // namespace
