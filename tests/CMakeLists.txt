@@ -10,9 +10,11 @@ endfunction()
 # The controller's tests see Eigen and the controller only: if a controller header ever
 # includes MuJoCo, this target stops compiling (the include path is not there).
 set(DUALHEX_TEST_LIBS dualhex_controller)
+dualhex_add_test(controller_test controller_test.cc)
 
 set(DUALHEX_TEST_LIBS dualhex_plugin mujoco::mujoco Eigen3::Eigen)
 dualhex_add_test(model_test model_test.cc)
+dualhex_add_test(plugin_test plugin_test.cc)
 
 set(DUALHEX_TEST_LIBS dualhex_runner)
 dualhex_add_test(scenario_parser_test scenario_parser_test.cc)

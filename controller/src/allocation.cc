@@ -19,15 +19,20 @@ struct Candidate {
 
 // The split for a given torque target, corrected so that the torque the joints really pass
 // on (eq. (7) plus joint_drag_correction_B) equals tau: tau_target = tau - correction(F(tau_target)).
-Candidate solve(const VehicleParams& p, const AllocationSettings& s, const Vec3& f, const Vec3& tau) {
+// tau_z_max bounds the yaw target after correction too: the correction is largest on the
+// most tilted, lightest frame, and could otherwise push that frame below its minimum share.
+Candidate solve(const VehicleParams& p, const AllocationSettings& s, const Vec3& f, const Vec3& tau,
+                double tau_z_max) {
   Candidate c;
   Vec3 tau_target = tau;
   for (int pass = 0; pass <= s.joint_correction_passes; ++pass) {
     split_wrench_to_frames(p, f, tau_target, c.F_t, c.F_b);
     c.tilt_t = tilt_from_thrust_vector(c.F_t);
     c.tilt_b = tilt_from_thrust_vector(c.F_b);
-    if (pass < s.joint_correction_passes)
+    if (pass < s.joint_correction_passes) {
       tau_target = tau - joint_drag_correction_B(p, c.tilt_t, c.tilt_b);
+      tau_target.z() = std::fmax(-tau_z_max, std::fmin(tau_z_max, tau_target.z()));
+    }
   }
   c.worst_tilt = std::fmax(std::fmax(std::fabs(c.tilt_t.x()), std::fabs(c.tilt_t.y())),
                            std::fmax(std::fabs(c.tilt_b.x()), std::fabs(c.tilt_b.y())));
@@ -64,7 +69,7 @@ AllocationResult allocate(const VehicleParams& p, const AllocationSettings& s, c
   auto with = [&](double lateral, double torque) {
     const Vec3 fs(lateral * f.x(), lateral * f.y(), f.z());
     const Vec3 ts(torque * tau.x(), torque * tau.y(), tau.z());
-    return solve(p, s, fs, ts);
+    return solve(p, s, fs, ts, tau_z_max);
   };
   Candidate c = with(1.0, 1.0);
   if (c.worst_tilt > limit) {
