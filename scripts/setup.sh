@@ -36,6 +36,7 @@ PACKAGES=(
   python3-matplotlib
   python3-numpy
   libbenchmark-dev
+  libstb-dev
 )
 
 case "${1:-}" in

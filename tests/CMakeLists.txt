@@ -19,6 +19,12 @@ dualhex_add_test(plugin_test plugin_test.cc)
 set(DUALHEX_TEST_LIBS dualhex_runner)
 dualhex_add_test(scenario_parser_test scenario_parser_test.cc)
 
+# The renderer is tested through its executable (as a user runs it), against dualhex-sim.
+dualhex_add_test(render_test render_test.cc)
+target_compile_definitions(render_test PRIVATE DUALHEX_RENDER_BIN="$<TARGET_FILE:dualhex-render>"
+                                               DUALHEX_SIM_BIN="$<TARGET_FILE:dualhex-sim>")
+add_dependencies(render_test dualhex-render dualhex-sim)
+
 # Scenario regression runs: every scenario in scenarios/ flown on the nominal and on the
 # imperfect vehicle (plugin/README.md), each a ctest test that passes when dualhex-sim
 # exits 0 (every expectation of the scenario holds).
