@@ -7,6 +7,9 @@ add_library(dualhex_runner STATIC
   runner/metrics.cc
   runner/run.cc
   runner/atomic_file.cc
+  runner/xml_reader.cc
+  runner/sweep.cc
+  runner/batch.cc
 )
 target_include_directories(dualhex_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dualhex_runner PUBLIC dualhex_plugin dualhex_controller tinyxml2::tinyxml2

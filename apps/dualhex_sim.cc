@@ -1,6 +1,8 @@
 // dualhex-sim: headless simulation of dual-frame hexacopter scenarios.
 //   dualhex-sim run SCENARIO.xml --out DIR [--vehicle nominal|imperfect]
 //   dualhex-sim check SCENARIO.xml...      (parse and validate only)
+//   dualhex-sim batch INPUT.xml... --out DIR [-j N] [--shard I/N] (scenarios and sweeps)
+//   dualhex-sim merge SHARD_DIR... --out DIR                 (join shard outputs)
 //   dualhex-sim gains                      (list the tunable gains and their ranges)
 // Exit codes: 0 every expectation holds, 1 an expectation failed or the flight diverged,
 // 2 bad input (file, field or option), with a message naming it; nothing is written then.
@@ -12,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runner/batch.h"
 #include "runner/run.h"
 #include "runner/scenario.h"
 
@@ -49,6 +52,28 @@ int main(int argc, char** argv) {
   check->add_option("scenarios", check_paths, "Scenario files")->required();
 
   CLI::App* gains = app.add_subcommand("gains", "List the controller gains a scenario may override");
+  CLI::App* params = app.add_subcommand("params", "List the parameters a sweep may vary");
+
+  dualhex::runner::BatchOptions batch_opts;
+  std::string shard = "1/1", batch_vehicle;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Fly many scenarios and sweep samples, N at a time; write DIR/<run>/, DIR/batch.csv, DIR/batch.json");
+  batch->add_option("inputs", batch_opts.inputs, "Scenario files and sweep files (<sweep> root)")->required();
+  batch->add_option("--out,-o", batch_opts.out_dir, "Output directory")->required();
+  batch->add_option("-j,--jobs", batch_opts.jobs, "Runs at a time (threads), 1..256")->default_val(1);
+  batch->add_option("--shard", shard, "Run only the I-th of N slices of the run list (1-based), e.g. 2/4")
+      ->default_val("1/1");
+  batch->add_option("--vehicle", batch_vehicle, "nominal or imperfect for every plain scenario")
+      ->check(CLI::IsMember({"nominal", "imperfect"}));
+  batch->add_flag("--both-vehicles", batch_opts.both_vehicles,
+                  "Fly each plain scenario twice, on the nominal and on the imperfect vehicle");
+  batch->add_flag("--quiet,-q", batch_opts.quiet, "No final table");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("merge", "Join shard outputs (batch.json) into one batch.csv/batch.json");
+  merge->add_option("dirs", merge_dirs, "Shard output directories")->required();
+  merge->add_option("--out,-o", merge_out, "Output directory")->required();
 
   try {
     app.parse(argc, argv);
@@ -64,6 +89,30 @@ int main(int argc, char** argv) {
   if (*gains) {
     for (const auto& g : dualhex::runner::gain_fields())
       std::printf("%-40s [%g, %g] %s\n", g.name.c_str(), g.min, g.max, g.unit.c_str());
+    return kExitPass;
+  }
+  if (*params) {
+    for (const std::string& p : dualhex::runner::sweep_param_names()) std::printf("%s\n", p.c_str());
+    return kExitPass;
+  }
+  if (*batch) {
+    int i = 0, n = 0;
+    char extra = 0;
+    if (std::sscanf(shard.c_str(), "%d/%d%c", &i, &n, &extra) != 2)
+      return bad_input("--shard '" + shard + "' is not I/N; allowed: 1 <= I <= N, e.g. 1/4");
+    batch_opts.shard_index = i;
+    batch_opts.shard_count = n;
+    if (batch_vehicle == "imperfect") batch_opts.vehicle = VehicleVariant::kImperfect;
+    if (batch_vehicle == "nominal") batch_opts.vehicle = VehicleVariant::kNominal;
+    std::string error;
+    const int rc = dualhex::runner::run_batch(batch_opts, &error);
+    if (rc == kExitBadInput) return bad_input(error);
+    return rc;
+  }
+  if (*merge) {
+    std::string error;
+    if (!dualhex::runner::merge_batches(merge_dirs, merge_out, &error)) return bad_input(error);
+    std::printf("merged %zu shard folders into %s/batch.csv and batch.json\n", merge_dirs.size(), merge_out.c_str());
     return kExitPass;
   }
   if (*check) {

@@ -23,7 +23,7 @@ Verdict check_expectations(const Scenario& sc, VehicleVariant variant, const std
     nlohmann::ordered_json item;
     item["metric"] = e.metric;
     const auto it = metrics.find(e.metric);
-    const bool imperfect = variant == VehicleVariant::kImperfect;
+    const bool imperfect = variant != VehicleVariant::kNominal;  // swept samples are not the nominal vehicle either
     const std::optional<double> max = imperfect && e.max_imperfect ? e.max_imperfect : e.max;
     const std::optional<double> min = imperfect && e.min_imperfect ? e.min_imperfect : e.min;
     bool ok = it != metrics.end();
@@ -46,7 +46,13 @@ Verdict check_expectations(const Scenario& sc, VehicleVariant variant, const std
 
 }  // namespace
 
-const char* variant_name(VehicleVariant v) { return v == VehicleVariant::kImperfect ? "imperfect" : "nominal"; }
+const char* variant_name(VehicleVariant v) {
+  switch (v) {
+    case VehicleVariant::kImperfect: return "imperfect";
+    case VehicleVariant::kSwept: return "swept";
+    default: return "nominal";
+  }
+}
 
 bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string& out_dir, RunResult* result,
                   std::string* error, const StepObserver& observer) {

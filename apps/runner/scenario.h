@@ -32,7 +32,8 @@ struct Expectation {
   int line = 0;                  // line in the scenario file (for messages)
 };
 
-enum class VehicleVariant { kNominal, kImperfect };
+// kSwept: a sweep sample; its imperfections are the sample's parameters.
+enum class VehicleVariant { kNominal, kImperfect, kSwept };
 
 struct Scenario {
   std::string name;               // <scenario name="...">

@@ -1,6 +1,7 @@
 #include "runner/simulation.h"
 
 #include <cmath>
+#include <mutex>
 
 #include <Eigen/Geometry>
 
@@ -24,6 +25,9 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   s->variant_ = variant;
   char buf[1000] = "";
   try {
+    // MuJoCo 2.2.2's XML compiler is not documented as thread-safe: batches load one at a time.
+    static std::mutex load_mutex;
+    std::lock_guard<std::mutex> lock(load_mutex);
     s->m_ = mj_loadXML(sc.model_path.c_str(), nullptr, buf, sizeof(buf));
   } catch (const plugin::MujocoError& e) {
     *error = sc.model_path + ": " + e.what();
@@ -42,7 +46,7 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   }
   // The controller gets the nominal vehicle, read before any imperfection is applied.
   const control::VehicleParams nominal = plugin::controller_params_from_model(s->m_, s->plugin_->vehicle());
-  if (variant == VehicleVariant::kImperfect &&
+  if (variant != VehicleVariant::kNominal &&
       !plugin::apply_imperfections(s->m_, &s->plugin_->mutable_vehicle(), sc.imperfections, &why)) {
     *error = sc.file + ": " + why;
     return nullptr;

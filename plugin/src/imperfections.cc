@@ -1,6 +1,7 @@
 #include "dualhex/plugin/imperfections.h"
 
 #include <cmath>
+#include <utility>
 
 namespace dualhex::plugin {
 
@@ -31,8 +32,20 @@ bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, 
       return false;
     }
   }
+  for (const auto& [name, value] : {std::pair<const char*, double>{"mass_scale", imp.mass_scale},
+                                    std::pair<const char*, double>{"inertia_scale", imp.inertia_scale}}) {
+    if (!(std::isfinite(value) && value > 0.0 && value <= 10.0)) {
+      *error = std::string("imperfection ") + name + " = " + std::to_string(value) + " is out of range; allowed: (0, 10]";
+      return false;
+    }
+  }
   const int b = v->fuselage_body;
   for (int k = 0; k < 3; ++k) m->body_ipos[3 * b + k] += imp.fuselage_com_offset_m[k];
+  for (int body = 1; body < m->nbody; ++body) {
+    if (m->body_rootid[body] != b) continue;
+    m->body_mass[body] *= imp.mass_scale;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= imp.mass_scale * imp.inertia_scale;
+  }
   for (int i = 0; i < 6; ++i) {
     const int a = v->rotor_ids[i].actuator;
     m->actuator_gainprm[mjNGAIN * a] *= imp.C_L_scale[i];
@@ -40,6 +53,11 @@ bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, 
     for (int k = 0; k < 3; ++k) m->actuator_dynprm[mjNDYN * a + k] *= imp.motor_tau_scale[i];
     v->rotors[i] = rotor_params_from_model(m, v->rotor_ids[i]);
   }
+  // Masses and centres of mass feed derived constants (body_subtreemass, which mj_comPos
+  // divides by, and the constraint solver's inverse weights): recompute them.
+  mjData* d = mj_makeData(m);
+  mj_setConst(m, d);
+  mj_deleteData(d);
   return true;
 }
 

@@ -18,6 +18,8 @@ struct Imperfections {
   std::array<double, 6> C_L_scale{1, 1, 1, 1, 1, 1};            // per rotor, multiplies C_L
   std::array<double, 6> C_T_scale{1, 1, 1, 1, 1, 1};            // per rotor, multiplies C_T (so kappa = C_T/C_L)
   std::array<double, 6> motor_tau_scale{1, 1, 1, 1, 1, 1};      // per rotor, multiplies every motor time constant
+  double mass_scale = 1.0;     // multiplies every vehicle body's mass (a payload spread like the vehicle)
+  double inertia_scale = 1.0;  // multiplies every vehicle body's rotational inertia (after mass_scale)
 };
 
 // The named, documented "imperfect" vehicle of the regression scenarios (plugin/README.md):
@@ -25,7 +27,7 @@ struct Imperfections {
 // constants over +-10 %, in fixed patterns so that every run is the same.
 Imperfections imperfect_vehicle();
 
-// Applies to m (body_ipos, actuator gainprm, gear, dynprm) and refreshes v's rotor parameters.
+// Applies to m (body_ipos, body_mass, body_inertia, actuator gainprm, gear, dynprm) and refreshes v's rotor parameters.
 // Returns false with a message naming the field if a scale is not finite and positive.
 bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, std::string* error);
 
