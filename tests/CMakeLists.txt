@@ -38,3 +38,6 @@ foreach(file ${DUALHEX_SCENARIOS})
     set_tests_properties(scenario.${name}.${variant} PROPERTIES TIMEOUT 300 LABELS scenario)
   endforeach()
 endforeach()
+
+set(DUALHEX_TEST_LIBS dualhex_runner)
+dualhex_add_test(batch_test batch_test.cc)
