@@ -4,7 +4,7 @@ present) and writes trajectory.png, position.png, attitude.png, frames.png and
 rotors.png.
 
 Usage:
-    /usr/bin/python3 scripts/plot_flight.py OUTDIR [--out DIR]
+    /usr/bin/python3 scripts/plot_run.py OUTDIR [--out DIR]
 
 Run it with /usr/bin/python3 (Debian's python3-matplotlib / python3-numpy).
 Exit status: 0 on success, 2 on a missing or malformed input file.
@@ -106,7 +106,7 @@ def read_summary(path):
             s = json.load(f)
         return s if isinstance(s, dict) else {}
     except (OSError, ValueError) as e:
-        print("plot_flight: warning: ignoring %s: %s" % (path, e), file=sys.stderr)
+        print("plot_run: warning: ignoring %s: %s" % (path, e), file=sys.stderr)
         return {}
 
 
@@ -293,7 +293,7 @@ def main(argv=None):
     try:
         data = read_trace(os.path.join(args.outdir, "trace.csv"))
     except InputError as e:
-        print("plot_flight: error: %s" % e, file=sys.stderr)
+        print("plot_run: error: %s" % e, file=sys.stderr)
         return 2
     summary = read_summary(os.path.join(args.outdir, "summary.json"))
     title = title_for(args.outdir, summary, data)
