@@ -1,0 +1,162 @@
+// The executables as a user meets them: bad input of every kind gives exit code 2, a message
+// naming the file (and field), and no output; usage errors likewise; a killed run leaves no
+// summary.json claiming success; the same inputs give byte-identical outputs run after run.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSim = DUALHEX_SIM_BIN;
+const std::string kRender = DUALHEX_RENDER_BIN;
+const fs::path kSource = DUALHEX_SOURCE_DIR;
+
+struct Result {
+  int code = -1;
+  std::string err;
+};
+
+// Runs a shell command, capturing stderr; returns the exit code.
+Result run(const std::string& cmd) {
+  const fs::path err = fs::temp_directory_path() / ("dualhex_cli_err_" + std::to_string(::getpid()));
+  const int status = std::system((cmd + " >/dev/null 2>" + err.string() + " </dev/null").c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.err = s.str();
+  fs::remove(err);
+  return r;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path temp_dir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("dualhex_cli_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// Every broken scenario file and every scenario on a broken model: exit 2, a message that
+// names the broken file, and no output folder created. (The parser's messages are checked
+// field by field in scenario_parser_test; the models' in plugin_test.)
+TEST(CliBadInput, EveryCorpusFileExitsTwoAndWritesNothing) {
+  int files = 0;
+  for (const char* folder : {"scenarios", "model_scenarios"}) {
+    for (const auto& entry : fs::directory_iterator(kSource / "tests" / "bad_inputs" / folder)) {
+      if (entry.path().extension() != ".xml") continue;
+      ++files;
+      const fs::path out = temp_dir("bad");
+      const Result r = run(kSim + " run " + entry.path().string() + " --out " + out.string());
+      EXPECT_EQ(r.code, 2) << entry.path() << "\n" << r.err;
+      EXPECT_FALSE(fs::exists(out)) << entry.path() << ": output folder created for bad input";
+      const std::string named = std::string(folder) == "model_scenarios"
+                                    ? "models/" + entry.path().filename().string()
+                                    : entry.path().filename().string();
+      EXPECT_NE(r.err.find(named), std::string::npos) << "message does not name " << named << ":\n" << r.err;
+      EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+      fs::remove_all(out);
+    }
+  }
+  EXPECT_GE(files, 60);  // the corpus: 49 scenario files + 11 model variants
+}
+
+// Usage errors are bad input too (exit 2), the same way in both executables.
+TEST(CliBadInput, UsageErrorsExitTwo) {
+  const std::string circle = (kSource / "scenarios" / "paper_circle.xml").string();
+  const std::string cases[] = {
+      kSim,                                           // no subcommand
+      kSim + " fly " + circle,                        // unknown subcommand
+      kSim + " run " + circle,                        // missing --out
+      kSim + " run " + circle + " --out /tmp/x --colour red",  // unknown flag
+      kSim + " run " + circle + " --out /tmp/x --vehicle broken",  // bad value
+      kSim + " run /nonexistent.xml --out /tmp/x",    // missing file
+      kSim + " batch " + circle + " --out /tmp/x -j 0",
+      kSim + " batch " + circle + " --out /tmp/x --shard 3/2",
+      kSim + " merge /nonexistent --out /tmp/x",
+      kRender,
+      kRender + " " + circle,                          // no -o
+      kRender + " " + circle + " -o /tmp/x.mp4 --preset ultra",
+      kRender + " " + circle + " -o /tmp/x.mp4 --width -5",
+      kRender + " /nonexistent.xml -o /tmp/x.mp4",
+  };
+  for (const std::string& c : cases) EXPECT_EQ(run(c).code, 2) << c;
+}
+
+// An output folder that cannot be written: exit 2 naming it, before flying.
+TEST(CliBadInput, UnwritableOutputDirectory) {
+  const std::string circle = (kSource / "scenarios" / "paper_circle.xml").string();
+  for (const std::string& c : {kSim + " run " + circle + " --out /proc/dualhex_out",
+                               kSim + " batch " + circle + " --out /proc/dualhex_out",
+                               kRender + " " + circle + " -o /proc/dualhex_out/x.mp4"}) {
+    const Result r = run(c);
+    EXPECT_EQ(r.code, 2) << c << "\n" << r.err;
+    EXPECT_NE(r.err.find("/proc/dualhex_out"), std::string::npos) << r.err;
+  }
+}
+
+// A run killed half-way leaves no trace.csv or summary.json (they appear only when complete).
+TEST(CliIntegrity, KilledRunLeavesNoSummary) {
+  const fs::path out = temp_dir("kill");
+  const std::string circle = (kSource / "scenarios" / "paper_circle.xml").string();
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(kSim.c_str(), kSim.c_str(), "run", circle.c_str(), "--out", out.c_str(), "--quiet", (char*)nullptr);
+    ::_exit(127);
+  }
+  // Wait until the run has started writing (its folder exists), then kill it hard.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(out) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_TRUE(fs::exists(out)) << "the run never started";
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed; the test proves nothing";
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "trace.csv"));
+  fs::remove_all(out);
+}
+
+// Same inputs, same outputs: two processes flying the imperfect circle write identical
+// trace.csv and summary.json (but for its timing object), compared by content hash.
+TEST(CliIntegrity, SameInputsGiveByteIdenticalOutputs) {
+  const std::string circle = (kSource / "scenarios" / "paper_circle.xml").string();
+  const fs::path a = temp_dir("det_a"), b = temp_dir("det_b");
+  ASSERT_EQ(run(kSim + " run " + circle + " --vehicle imperfect --out " + a.string()).code, 0);
+  ASSERT_EQ(run(kSim + " run " + circle + " --vehicle imperfect --out " + b.string()).code, 0);
+  const std::string ta = read(a / "trace.csv"), tb = read(b / "trace.csv");
+  ASSERT_GT(ta.size(), 100000u);
+  EXPECT_EQ(std::hash<std::string>{}(ta), std::hash<std::string>{}(tb));
+  EXPECT_TRUE(ta == tb);
+  auto summary = [](const fs::path& p) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(p / "summary.json"));
+    j.erase("timing");
+    return j.dump();
+  };
+  EXPECT_EQ(summary(a), summary(b));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+}  // namespace
