@@ -41,3 +41,10 @@ endforeach()
 
 set(DUALHEX_TEST_LIBS dualhex_runner)
 dualhex_add_test(batch_test batch_test.cc)
+
+# The executables as users run them.
+set(DUALHEX_TEST_LIBS nlohmann_json::nlohmann_json)
+dualhex_add_test(cli_test cli_test.cc)
+target_compile_definitions(cli_test PRIVATE DUALHEX_RENDER_BIN="$<TARGET_FILE:dualhex-render>"
+                                            DUALHEX_SIM_BIN="$<TARGET_FILE:dualhex-sim>")
+add_dependencies(cli_test dualhex-render dualhex-sim)
