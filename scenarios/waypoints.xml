@@ -1,0 +1,24 @@
+<!-- Waypoints with rest at each (quintic between), while the attitude schedule yaws 90 deg
+     and pitches 8 deg on the way: position and attitude commanded independently. -->
+<scenario name="waypoints" description="Four waypoints with an independent attitude schedule">
+  <simulation duration="16" timestep="0.001" trace_rate="100" settle_time="0"/>
+  <initial position="0 0 1"/>
+  <reference>
+    <waypoints>
+      <waypoint t="0" position="0 0 1"/>
+      <waypoint t="3" position="1.5 0 1.5"/>
+      <waypoint t="6" position="1.5 1.5 1.5"/>
+      <waypoint t="9" position="0 1.5 1"/>
+      <waypoint t="12" position="0 0 1"/>
+    </waypoints>
+    <attitude>
+      <key t="1" roll="0" pitch="0" yaw="0"/>
+      <key t="5" roll="0" pitch="8" yaw="90"/>
+      <key t="10" roll="0" pitch="0" yaw="0"/>
+    </attitude>
+  </reference>
+  <expect metric="position_max_m" max="0.02"/>
+  <expect metric="attitude_max_deg" max="0.5" max_imperfect="1"/>
+  <expect metric="final_position_error_m" max="0.002"/>
+  <expect metric="hinge_limit_time_s" max="0"/>
+</scenario>
