@@ -48,3 +48,13 @@ dualhex_add_test(cli_test cli_test.cc)
 target_compile_definitions(cli_test PRIVATE DUALHEX_RENDER_BIN="$<TARGET_FILE:dualhex-render>"
                                             DUALHEX_SIM_BIN="$<TARGET_FILE:dualhex-sim>")
 add_dependencies(cli_test dualhex-render dualhex-sim)
+
+# The plot scripts on a short flight and a 3-run sweep: PNGs exist, are non-empty and have
+# the expected size (tests/plot_test.sh; needs Debian's python3-matplotlib).
+add_test(NAME plot_scripts COMMAND bash ${DUALHEX_SOURCE_DIR}/tests/plot_test.sh $<TARGET_FILE:dualhex-sim>)
+set_tests_properties(plot_scripts PROPERTIES TIMEOUT 180 LABELS plot)
+
+# scripts/slurm_submit.sh against a private one-node Slurm on localhost (munge, slurmctld,
+# slurmd; tests/slurm/slurm_test.sh). Exit 77 (skipped) when Slurm cannot be installed.
+add_test(NAME slurm_sweep COMMAND bash ${DUALHEX_SOURCE_DIR}/tests/slurm/slurm_test.sh $<TARGET_FILE:dualhex-sim>)
+set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 300 LABELS slurm SKIP_RETURN_CODE 77)
