@@ -21,6 +21,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "cli_exit.h"
 #include <mujoco/mujoco.h>
 
 #include "dualhex/plugin/mujoco_errors.h"
@@ -37,7 +39,8 @@ namespace fs = std::filesystem;
 using dualhex::runner::Scenario;
 using dualhex::runner::VehicleVariant;
 
-constexpr int kExitOk = 0, kExitRenderFailed = 1, kExitBadInput = 2;
+using dualhex::apps::kExitBadInput;
+constexpr int kExitOk = dualhex::apps::kExitPass, kExitRenderFailed = dualhex::apps::kExitFail;
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
@@ -136,16 +139,7 @@ int main(int argc, char** argv) {
   o_frames->excludes(o_out);
   o_still->excludes(o_frames)->excludes(o_start)->excludes(o_duration);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const std::optional<int> rc = dualhex::apps::parse_or_exit(app, argc, argv)) return *rc;
 
   enum class Mode { kVideo, kFrames, kStill } mode;
   if (*o_still) {

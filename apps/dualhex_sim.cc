@@ -14,6 +14,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli_exit.h"
+
 #include "runner/batch.h"
 #include "runner/run.h"
 #include "runner/scenario.h"
@@ -23,7 +25,9 @@ namespace {
 using dualhex::runner::Scenario;
 using dualhex::runner::VehicleVariant;
 
-constexpr int kExitPass = 0, kExitFail = 1, kExitBadInput = 2;
+using dualhex::apps::kExitBadInput;
+using dualhex::apps::kExitFail;
+using dualhex::apps::kExitPass;
 
 int bad_input(const std::string& msg) {
   std::cerr << "dualhex-sim: error: " << msg << "\n";
@@ -75,16 +79,7 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", merge_dirs, "Shard output directories")->required();
   merge->add_option("--out,-o", merge_out, "Output directory")->required();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const std::optional<int> rc = dualhex::apps::parse_or_exit(app, argc, argv)) return *rc;
 
   if (*gains) {
     for (const auto& g : dualhex::runner::gain_fields())

@@ -25,15 +25,12 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plotting import DPI, plt, save  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
-DPI = 110
 WIDTH_IN = 12.0
 TOP_ROW_IN = 4.0
 PARAM_ROW_IN = 3.6
@@ -109,20 +106,6 @@ def numbers(path, cols, name):
         except ValueError:
             raise InputError("%s: line %d: column %r: %r is not a number" % (path, i, name, v))
     return np.array(out)
-
-
-def save(fig, path):
-    """Write fig to path atomically (temporary name, then rename)."""
-    base = path[: -len(".png")] if path.endswith(".png") else path
-    tmp = "%s.tmp-%d.png" % (base, os.getpid())
-    try:
-        fig.savefig(tmp, dpi=DPI)
-        os.replace(tmp, path)
-    finally:
-        plt.close(fig)
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    print(path)
 
 
 def metric_scale(metric):

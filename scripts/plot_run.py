@@ -17,13 +17,10 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plotting import plt, save  # noqa: E402
 import numpy as np  # noqa: E402
 
-DPI = 110
 FRAME_TILT_LIMIT_DEG = 20.0
 N_ROTORS = 6
 
@@ -144,19 +141,6 @@ def title_for(outdir, summary, data):
 
 def position_error(data):
     return np.sqrt(sum((data[a] - data[r]) ** 2 for a, r in zip(POSITION, REF_POSITION)))
-
-
-def save(fig, path):
-    """Write fig to path atomically (temporary name, then rename)."""
-    tmp = "%s.tmp-%d.png" % (path[: -len(".png")] if path.endswith(".png") else path, os.getpid())
-    try:
-        fig.savefig(tmp, dpi=DPI)
-        os.replace(tmp, path)
-    finally:
-        plt.close(fig)
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    print(path)
 
 
 def _equal_xy(ax):
