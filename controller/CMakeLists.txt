@@ -9,6 +9,7 @@ add_library(dualhex_controller STATIC
   src/mixer.cc
   src/reference.cc
   src/controller.cc
+  src/estimator.cc
 )
 target_include_directories(dualhex_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dualhex_controller PUBLIC Eigen3::Eigen)

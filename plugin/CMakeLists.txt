@@ -5,6 +5,7 @@ add_library(dualhex_plugin SHARED
   src/vehicle_model.cc
   src/imperfections.cc
   src/ideal_measurement.cc
+  src/sensors.cc
   src/vehicle_plugin.cc
   src/mujoco222_callbacks.cc
   src/mujoco_errors.cc

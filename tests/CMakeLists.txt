@@ -11,10 +11,12 @@ endfunction()
 # includes MuJoCo, this target stops compiling (the include path is not there).
 set(DUALHEX_TEST_LIBS dualhex_controller)
 dualhex_add_test(controller_test controller_test.cc)
+dualhex_add_test(estimator_test estimator_test.cc)
 
 set(DUALHEX_TEST_LIBS dualhex_plugin mujoco::mujoco Eigen3::Eigen)
 dualhex_add_test(model_test model_test.cc)
 dualhex_add_test(plugin_test plugin_test.cc)
+dualhex_add_test(sensor_test sensor_test.cc)
 
 set(DUALHEX_TEST_LIBS dualhex_runner)
 dualhex_add_test(scenario_parser_test scenario_parser_test.cc)
@@ -58,3 +60,7 @@ set_tests_properties(plot_scripts PROPERTIES TIMEOUT 180 LABELS plot)
 # slurmd; tests/slurm/slurm_test.sh). Exit 77 (skipped) when Slurm cannot be installed.
 add_test(NAME slurm_sweep COMMAND bash ${DUALHEX_SOURCE_DIR}/tests/slurm/slurm_test.sh $<TARGET_FILE:dualhex-sim>)
 set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 300 LABELS slurm SKIP_RETURN_CODE 77)
+
+set(DUALHEX_TEST_LIBS dualhex_runner)
+dualhex_add_test(simulation_test simulation_test.cc)
+

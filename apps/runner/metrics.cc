@@ -11,6 +11,10 @@ constexpr double kDeg = 57.29577951308232;
 // A hinge counts as on its stop within 0.01 deg of the range: the tightened limit holds a
 // pressed frame at 20.002 deg (models/README.md), so contact shows as >= 19.99.
 constexpr double kLimitBand_rad = 0.01 / kDeg;
+// After a UWB dropout the flight counts as recovered once the position error stays below this
+// (the sensors scenario's RMS limit); the dropout's peak is measured up to this long after its end.
+constexpr double kRecoveryThreshold_m = 0.05;
+constexpr double kDropoutWatch_s = 2.0;
 }  // namespace
 
 MetricsAccumulator::MetricsAccumulator(double settle_time_s, double mass_kg, double gravity_m_s2, double tilt_limit_rad)
@@ -21,7 +25,28 @@ void MetricsAccumulator::add(const Sample& s) {
   max_speed_ = std::max(max_speed_, s.v_W.norm());
   const double e_pos = (s.p_W - s.ref_p_W).norm();
   final_pos_err_ = e_pos;
+  if (!dropouts_.empty()) {
+    double last_end = 0.0;
+    for (const auto& [start, end] : dropouts_) {
+      if (s.t_s + 1e-9 >= start && s.t_s <= end + kDropoutWatch_s) dropout_pos_max_ = std::max(dropout_pos_max_, e_pos);
+      last_end = std::max(last_end, end);
+    }
+    if (s.t_s + 1e-9 >= last_end && e_pos > kRecoveryThreshold_m) last_exceed_after_dropout_ = s.t_s - last_end;
+  }
   if (s.t_s + 1e-9 < settle_) return;
+  {
+    const double e = (s.est_p_W - s.p_W).norm();
+    est_pos_sq_ += e * e;
+    est_pos_max_ = std::max(est_pos_max_, e);
+    const control::Mat3 Rt = control::rotation_from_euler_zyx(s.euler_rad.x(), s.euler_rad.y(), s.euler_rad.z());
+    const control::Mat3 Re =
+        control::rotation_from_euler_zyx(s.est_euler_rad.x(), s.est_euler_rad.y(), s.est_euler_rad.z());
+    const double ea = control::attitude_error_B(Rt, Re).norm();
+    est_att_sq_ += ea * ea;
+    double et = 0.0;
+    for (int k = 0; k < 4; ++k) et += (s.est_tilt_rad[k] - s.tilt_rad[k]) * (s.est_tilt_rad[k] - s.tilt_rad[k]);
+    est_tilt_sq_ += et / 4.0;
+  }
   ++n_;
   pos_sq_ += e_pos * e_pos;
   pos_max_ = std::max(pos_max_, e_pos);
@@ -70,6 +95,14 @@ std::map<std::string, double> MetricsAccumulator::finish(double wall_time_s, dou
   m["final_position_error_m"] = final_pos_err_;
   m["max_speed_m_s"] = max_speed_;
   m["samples_after_settle"] = double(n_);
+  m["est_position_rms_m"] = std::sqrt(est_pos_sq_ / n);
+  m["est_position_max_m"] = est_pos_max_;
+  m["est_attitude_rms_deg"] = std::sqrt(est_att_sq_ / n) * kDeg;
+  m["est_tilt_rms_deg"] = std::sqrt(est_tilt_sq_ / n) * kDeg;
+  if (!dropouts_.empty()) {
+    m["dropout_position_max_m"] = dropout_pos_max_;
+    m["dropout_recovery_time_s"] = std::max(0.0, last_exceed_after_dropout_);
+  }
   m["wall_time_s"] = wall_time_s;
   m["real_time_factor"] = wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0;
   return m;

@@ -4,6 +4,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "runner/simulation.h"
 
@@ -12,6 +14,9 @@ namespace dualhex::runner {
 class MetricsAccumulator {
  public:
   MetricsAccumulator(double settle_time_s, double mass_kg, double gravity_m_s2, double tilt_limit_rad);
+
+  // UWB dropout windows (start, end) for the dropout metrics.
+  void set_dropouts(const std::vector<std::pair<double, double>>& windows) { dropouts_ = windows; }
 
   // Every sample at the trace rate.
   void add(const Sample& s);
@@ -29,6 +34,10 @@ class MetricsAccumulator {
   long rotor_sat_ = 0, lateral_sat_ = 0, att_clamped_ = 0;
   double max_tilt_ = 0, hinge_limit_time_ = 0, max_speed_ = 0;
   double final_pos_err_ = 0;
+  // Estimation (the controller's view against the truth) and dropouts.
+  double est_pos_sq_ = 0, est_pos_max_ = 0, est_att_sq_ = 0, est_tilt_sq_ = 0;
+  std::vector<std::pair<double, double>> dropouts_;
+  double dropout_pos_max_ = 0, last_exceed_after_dropout_ = -1;
 };
 
 }  // namespace dualhex::runner

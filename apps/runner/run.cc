@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "runner/atomic_file.h"
+#include "runner/flight_monitor.h"
 #include "runner/metrics.h"
 #include "runner/trace_writer.h"
 
@@ -65,9 +66,16 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
 
   const control::VehicleParams& p = sim->controller().params();
   MetricsAccumulator metrics(sc.settle_time_s, p.mass_kg, p.gravity_m_s2, p.tilt_limit_rad);
+  if (sc.sensors.mode == plugin::SensingMode::kSensors) {
+    std::vector<std::pair<double, double>> windows;
+    for (const plugin::Dropout& w : sc.sensors.uwb_dropouts) windows.emplace_back(w.start_s, w.start_s + w.duration_s);
+    metrics.set_dropouts(windows);
+  }
   const plugin::VehicleModel& v = sim->plugin().vehicle();
   const long steps = sim->total_steps();
   const long trace_every = std::max(1L, std::lround(1.0 / (sc.trace_rate_hz * sc.timestep_s)));
+  FlightMonitor monitor(sc, v);
+  std::vector<bool> fault_reported(sc.faults.size(), false);
   const auto wall_start = std::chrono::steady_clock::now();
   long k = 0;
   for (;; ++k) {
@@ -75,22 +83,38 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
       const Sample s = sim->sample();
       trace.write(s);
       metrics.add(s);
+      monitor.add_sample(s);
     }
     if (k == steps || !sim->step()) break;
     const mjData* d = sim->data();
     const double tilt[4] = {d->qpos[v.top.roll_qpos], d->qpos[v.top.pitch_qpos], d->qpos[v.bottom.roll_qpos],
                             d->qpos[v.bottom.pitch_qpos]};
     metrics.add_hinges(tilt, sc.timestep_s);
+    monitor.add_step(sim->model(), d);
+    for (size_t f = 0; f < sc.faults.size(); ++f)
+      if (!fault_reported[f] && d->time >= sc.faults[f].t_start_s) {
+        fault_reported[f] = true;
+        monitor.add_event(sc.faults[f].t_start_s, "rotor_failure",
+                          "rotor " + std::to_string(sc.faults[f].rotor) + " at " +
+                              std::to_string(int(std::lround(sc.faults[f].thrust_scale * 100))) + " % thrust");
+      }
     if (observer) observer(*sim);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!trace.finish(error)) return false;
 
-  const std::map<std::string, double> m = metrics.finish(wall_s, sim->time());
+  std::map<std::string, double> m = metrics.finish(wall_s, sim->time());
+  m["lost_control"] = monitor.lost_control() ? 1.0 : 0.0;
+  m["ground_impact_speed_m_s"] = monitor.max_impact_speed_m_s();
   Verdict verdict = check_expectations(sc, variant, m);
   const bool diverged = sim->divergence().has_value();
+  // A flight that lost control does not pass unless the scenario expects it (a fault
+  // scenario states its outcome with an expectation on lost_control).
+  bool expects_outcome = false;
+  for (const Expectation& e : sc.expectations) expects_outcome = expects_outcome || e.metric == "lost_control";
+  const bool lost = monitor.lost_control() && !expects_outcome;
   result->diverged = diverged;
-  result->pass = verdict.pass && !diverged;
+  result->pass = verdict.pass && !diverged && !lost;
 
   nlohmann::ordered_json& j = result->summary;
   j = nlohmann::ordered_json::object();
@@ -98,10 +122,11 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
   j["file"] = sc.file;
   j["vehicle"] = variant_name(variant);
   j["pass"] = result->pass;
-  j["status"] = diverged ? "diverged" : (verdict.pass ? "passed" : "failed");
+  j["status"] = diverged ? "diverged" : lost ? "lost_control" : (verdict.pass ? "passed" : "failed");
   if (diverged) {
     j["divergence"] = {{"t_s", sim->divergence()->t_s}, {"cause", sim->divergence()->cause}};
   }
+  j["events"] = monitor.events_json();
   j["simulated_time_s"] = sim->time();
   j["steps"] = k;
   j["expectations"] = verdict.items;
@@ -117,10 +142,12 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
   if (!write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n", error)) return false;
 
   std::ostringstream line;
-  line << (diverged ? "DIVERGED" : (result->pass ? "PASS" : "FAIL")) << " " << sc.name << " [" << variant_name(variant)
+  line << (diverged ? "DIVERGED" : lost ? "LOST CONTROL" : (result->pass ? "PASS" : "FAIL")) << " " << sc.name << " [" << variant_name(variant)
        << "] position RMS " << m.at("position_rms_m") * 1000.0 << " mm, max tilt " << m.at("max_frame_tilt_deg")
        << " deg, " << m.at("real_time_factor") << "x real time";
   if (diverged) line << " (at t=" << sim->divergence()->t_s << " s: " << sim->divergence()->cause << ")";
+  for (const FlightEvent& e : monitor.events())
+    if (e.type != "ground_contact") line << "\n  event at t=" << e.t_s << " s: " << e.type << " (" << e.detail << ")";
   for (const auto& item : verdict.items)
     if (!item["pass"].get<bool>())
       line << "\n  failed: " << item["metric"].get<std::string>() << " = "

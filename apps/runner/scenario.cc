@@ -349,6 +349,8 @@ class Parser {
   void parse_controller(const tinyxml2::XMLElement* e, Scenario* s) const;
   void parse_imperfections(const tinyxml2::XMLElement* e, Scenario* s) const;
   void parse_push(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_fault(const tinyxml2::XMLElement* e, Scenario* s) const;
+  void parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const;
   void parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const;
   void keyframes(const tinyxml2::XMLElement* list, const char* child, std::vector<control::Keyframe>* out,
                  const std::function<control::Vec3(const tinyxml2::XMLElement*)>& value) const;
@@ -367,8 +369,8 @@ void Parser::parse(const tinyxml2::XMLDocument& doc, Scenario* s) {
   if (std::strcmp(root->Name(), "scenario") != 0)
     fail(root, root->Name(), "the root element must be <scenario>", "scenario");
   check_attributes(root, {"name", "description"});
-  check_children(root, {"model", "simulation", "vehicle", "imperfections", "initial", "reference", "controller", "push",
-                        "expect"});
+  check_children(root, {"model", "simulation", "vehicle", "imperfections", "initial", "reference", "controller",
+                        "sensors", "push", "fault", "expect"});
   require(root, "name", "1 to " + std::to_string(kMaxNameLength) + " characters of [a-z0-9_]");
   name(root, "name", &s->name);
   if (const char* d = root->Attribute("description")) s->description = d;
@@ -395,8 +397,16 @@ void Parser::parse(const tinyxml2::XMLDocument& doc, Scenario* s) {
   if (ctl != nullptr) parse_controller(ctl, s);
   for (const tinyxml2::XMLElement* e = root->FirstChildElement("push"); e; e = e->NextSiblingElement("push"))
     parse_push(e, s);
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement("fault"); e; e = e->NextSiblingElement("fault"))
+    parse_fault(e, s);
   for (const tinyxml2::XMLElement* e = root->FirstChildElement("expect"); e; e = e->NextSiblingElement("expect"))
     parse_expect(e, s);
+  if (const tinyxml2::XMLElement* e = single(root, "sensors")) {
+    parse_sensors(e, s);
+    // Checks that depend on the timestep and on several elements at once.
+    const std::string why = plugin::validate_sensor_config(s->sensors, s->estimator, s->timestep_s);
+    if (!why.empty()) fail(e, "sensors", why, "rates <= 1/timestep, uwb latency within the estimator's history");
+  }
 
   // A loop cannot run faster than the physics (checked here: the timestep and the rates may
   // come from different elements, or from the defaults).
@@ -627,6 +637,120 @@ void Parser::parse_push(const tinyxml2::XMLElement* e, Scenario* s) const {
   vec3(e, "force", closed(-100.0, 100.0, "N"), &p.force_W_N);
   vec3(e, "torque", closed(-10.0, 10.0, "N m"), &p.torque_W_Nm);
   s->pushes.push_back(p);
+}
+
+void Parser::parse_fault(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"rotor", "start", "thrust_scale"});
+  check_children(e, {});
+  RotorFault f;
+  double rotor = 0;
+  require(e, "rotor", "1 to 6");
+  number(e, "rotor", closed(1, 6, ""), &rotor);
+  if (rotor != std::floor(rotor)) fail(e, field(e, "rotor"), "must be a whole number", "1 to 6");
+  f.rotor = int(rotor);
+  require(e, "start", kTime.text());
+  number(e, "start", kTime, &f.t_start_s);
+  number(e, "thrust_scale", closed(0.0, 1.0, ""), &f.thrust_scale);
+  for (const RotorFault& other : s->faults)
+    if (other.rotor == f.rotor) fail(e, field(e, "rotor"), "rotor " + std::to_string(f.rotor) + " has a fault already", "one fault per rotor");
+  s->faults.push_back(f);
+}
+
+void Parser::parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const {
+  check_attributes(e, {"mode", "seed", "noise_bandwidth"});
+  check_children(e, {"uwb", "imu", "dropout", "estimator"});
+  plugin::SensorConfig& c = s->sensors;
+  const int mode = choice(e, "mode", {"ideal", "sensors"});
+  if (mode >= 0) c.mode = mode == 0 ? plugin::SensingMode::kIdeal : plugin::SensingMode::kSensors;
+  double seed = 0.0;
+  if (number(e, "seed", closed(0.0, 9007199254740992.0, ""), &seed)) {
+    if (seed != std::floor(seed)) fail(e, "sensors/seed", fmt(seed) + " is not a whole number", "whole numbers in [0, 2^53]");
+    c.seed = static_cast<std::uint64_t>(seed);
+  }
+  number(e, "noise_bandwidth", left_open(0.0, 0.5, "(fraction of each sensor's rate)"), &c.noise_bandwidth_fraction);
+
+  if (const tinyxml2::XMLElement* u = single(e, "uwb")) {
+    check_attributes(u, {"rate", "std", "velocity_std", "latency", "bias_std", "bias_tau"});
+    check_children(u, {});
+    number(u, "rate", left_open(0.0, 1000.0, "Hz"), &c.uwb.rate_hz);
+    number(u, "std", closed(0.0, 1.0, "m"), &c.uwb.position_std_m);
+    number(u, "velocity_std", closed(0.0, 10.0, "m/s"), &c.uwb.velocity_std_m_s);
+    number(u, "latency", closed(0.0, 1.0, "s"), &c.uwb.latency_s);
+    number(u, "bias_std", closed(0.0, 1.0, "m"), &c.uwb.bias_std_m);
+    number(u, "bias_tau", left_open(0.0, 1e6, "s"), &c.uwb.bias_tau_s);
+  }
+  std::map<int, int> imu_seen;  // index -> line
+  for (const tinyxml2::XMLElement* m = e->FirstChildElement("imu"); m; m = m->NextSiblingElement("imu")) {
+    check_attributes(m, {"body", "rate", "gyro_noise", "gyro_bias", "gyro_bias_instability", "gyro_bias_tau",
+                         "gyro_range", "accel_noise", "accel_bias", "accel_bias_instability", "accel_bias_tau",
+                         "accel_range", "bits"});
+    check_children(m, {});
+    require(m, "body", "fuselage, top, bottom, frames");
+    const int body = choice(m, "body", {"fuselage", "top", "bottom", "frames"});
+    std::vector<int> targets = body == 3 ? std::vector<int>{1, 2} : std::vector<int>{body};
+    for (int t : targets) {
+      if (imu_seen.count(t) != 0)
+        fail(m, "imu/body", "IMU " + std::string(t == 0 ? "fuselage" : t == 1 ? "top" : "bottom") +
+                                " configured twice (first at line " + std::to_string(imu_seen[t]) + ")",
+             "each IMU at most once");
+      imu_seen[t] = m->GetLineNum();
+    }
+    plugin::ImuParams p = c.imu[targets[0]];
+    double v = 0.0;
+    number(m, "rate", left_open(0.0, 10000.0, "Hz"), &p.rate_hz);
+    if (number(m, "gyro_noise", closed(0.0, 10.0, "deg/s/sqrt(Hz)"), &v)) p.gyro_noise_density = v * kDegToRad;
+    if (number(m, "gyro_bias", closed(0.0, 100.0, "deg/s"), &v)) p.gyro_bias_turn_on = v * kDegToRad;
+    if (number(m, "gyro_bias_instability", closed(0.0, 36000.0, "deg/h"), &v))
+      p.gyro_bias_instability = v / 3600.0 * kDegToRad;
+    number(m, "gyro_bias_tau", left_open(0.0, 1e6, "s"), &p.gyro_bias_tau_s);
+    if (number(m, "gyro_range", left_open(0.0, 1e5, "deg/s"), &v)) p.gyro_range = v * kDegToRad;
+    constexpr double kG0 = 9.80665;
+    if (number(m, "accel_noise", closed(0.0, 1e5, "ug/sqrt(Hz)"), &v)) p.accel_noise_density = v * 1e-6 * kG0;
+    if (number(m, "accel_bias", closed(0.0, 1000.0, "mg"), &v)) p.accel_bias_turn_on = v * 1e-3 * kG0;
+    if (number(m, "accel_bias_instability", closed(0.0, 1000.0, "mg"), &v)) p.accel_bias_instability = v * 1e-3 * kG0;
+    number(m, "accel_bias_tau", left_open(0.0, 1e6, "s"), &p.accel_bias_tau_s);
+    if (number(m, "accel_range", left_open(0.0, 1000.0, "g"), &v)) p.accel_range = v * kG0;
+    if (number(m, "bits", closed(0.0, 32.0, "(0: no quantisation)"), &v)) {
+      if (v != std::floor(v)) fail(m, "imu/bits", fmt(v) + " is not a whole number", "whole numbers in [0, 32]");
+      p.bits = static_cast<int>(v);
+    }
+    for (int t : targets) {
+      const std::string part = c.imu[t].part;
+      c.imu[t] = p;
+      c.imu[t].part = part;
+    }
+  }
+  for (const tinyxml2::XMLElement* d = e->FirstChildElement("dropout"); d; d = d->NextSiblingElement("dropout")) {
+    check_attributes(d, {"sensor", "start", "duration"});
+    check_children(d, {});
+    require(d, "sensor", "uwb");
+    choice(d, "sensor", {"uwb"});
+    plugin::Dropout w;
+    require(d, "start", kTime.text());
+    number(d, "start", kTime, &w.start_s);
+    require(d, "duration", kDuration.text());
+    number(d, "duration", kDuration, &w.duration_s);
+    c.uwb_dropouts.push_back(w);
+  }
+  if (const tinyxml2::XMLElement* x = single(e, "estimator")) {
+    check_attributes(x, {"attitude_kp", "attitude_ki", "frame_kp", "frame_ki", "kf_rate", "accel_noise", "bias_walk",
+                         "delay_compensation", "fuse_velocity", "acceleration_reference"});
+    check_children(x, {});
+    control::EstimatorSettings& es = s->estimator;
+    const Range g = closed(0.0, 1000.0, "1/s");
+    number(x, "attitude_kp", g, &es.fuselage.kp);
+    number(x, "attitude_ki", closed(0.0, 1000.0, "1/s^2"), &es.fuselage.ki);
+    number(x, "frame_kp", g, &es.frame.kp);
+    number(x, "frame_ki", closed(0.0, 1000.0, "1/s^2"), &es.frame.ki);
+    number(x, "kf_rate", left_open(0.0, 10000.0, "Hz"), &es.kf_rate_hz);
+    if (es.kf_rate_hz * s->timestep_s > 1.0 + 1e-9)
+      fail(x, "estimator/kf_rate", fmt(es.kf_rate_hz) + " Hz is faster than the physics", "<= 1/timestep");
+    number(x, "accel_noise", left_open(0.0, 100.0, "m/s^2/sqrt(Hz)"), &es.accel_noise_m_s2_rthz);
+    number(x, "bias_walk", closed(0.0, 100.0, "m/s^3/sqrt(Hz)"), &es.accel_bias_walk_m_s3_rthz);
+    boolean(x, "delay_compensation", &es.delay_compensation);
+    boolean(x, "fuse_velocity", &es.fuse_uwb_velocity);
+    boolean(x, "acceleration_reference", &es.kf_acceleration_reference);
+  }
 }
 
 void Parser::parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const {

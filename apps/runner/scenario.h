@@ -9,7 +9,9 @@
 
 #include "dualhex/controller/controller.h"
 #include "dualhex/controller/reference.h"
+#include "dualhex/controller/estimator.h"
 #include "dualhex/plugin/imperfections.h"
+#include "dualhex/plugin/sensors.h"
 
 namespace dualhex::runner {
 
@@ -19,6 +21,14 @@ struct Push {
   double duration_s = 0.0;
   control::Vec3 force_W_N = control::Vec3::Zero();
   control::Vec3 torque_W_Nm = control::Vec3::Zero();
+};
+
+// A rotor fault: from t_start_s on, the rotor makes thrust_scale of its thrust (0: the
+// propeller is gone; its drag torque goes with it).
+struct RotorFault {
+  int rotor = 1;             // 1..6, the paper's numbering
+  double t_start_s = 0.0;
+  double thrust_scale = 0.0;
 };
 
 // One pass/fail criterion: metric <= max (or >= min), with a separate limit for the
@@ -60,7 +70,13 @@ struct Scenario {
   VehicleVariant variant = VehicleVariant::kNominal;  // the command line may override
   plugin::Imperfections imperfections;                // used when variant is kImperfect
 
+  // <sensors>: ideal (truth) or modelled sensors and the estimator (plugin/sensors.h,
+  // controller/estimator.h); the sensors' parameters default to the datasheets'.
+  plugin::SensorConfig sensors;
+  control::EstimatorSettings estimator;
+
   std::vector<Push> pushes;
+  std::vector<RotorFault> faults;
   std::vector<Expectation> expectations;
 };
 

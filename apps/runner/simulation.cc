@@ -53,6 +53,20 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   }
   s->controller_ = std::make_shared<control::Controller>(nominal, sc.controller);
   s->plugin_->set_controller(s->controller_, sc.reference);
+  std::array<double, 6> fault_time, fault_scale;
+  fault_time.fill(1e300);
+  fault_scale.fill(1.0);
+  for (const RotorFault& f : sc.faults) {
+    fault_time[f.rotor - 1] = f.t_start_s;
+    fault_scale[f.rotor - 1] = f.thrust_scale;
+  }
+  s->plugin_->set_rotor_faults(fault_time, fault_scale);
+  control::EstimatorSettings est = plugin::estimator_settings_for(sc.sensors, sc.estimator);
+  est.gravity_m_s2 = nominal.gravity_m_s2;
+  if (!s->plugin_->set_sensors(sc.sensors, est, &why)) {
+    *error = sc.model_path + ": " + why;
+    return nullptr;
+  }
   s->registration_ = std::make_unique<plugin::Registration>(s->m_, s->plugin_.get());
   s->d_ = mj_makeData(s->m_);
   s->set_initial_state();
@@ -115,7 +129,7 @@ void Simulation::apply_pushes() {
   }
 }
 
-bool Simulation::check_divergence() {
+bool Simulation::check_divergence(double t_step_start_s) {
   auto finite = [](const double* x, int n) {
     for (int i = 0; i < n; ++i) if (!std::isfinite(x[i])) return false;
     return true;
@@ -136,20 +150,23 @@ bool Simulation::check_divergence() {
       cause = "position beyond 10 km";
   }
   if (cause.empty()) return true;
-  divergence_ = Divergence{d_->time, cause};
+  // MuJoCo answers a bad state by resetting mjData (time 0) and stepping on: report the time
+  // of the step that went wrong, not the reset one.
+  divergence_ = Divergence{t_step_start_s, cause};
   return false;
 }
 
 bool Simulation::step() {
   if (divergence_) return false;
   apply_pushes();
+  const double t0 = d_->time;
   try {
     mj_step(m_, d_);
   } catch (const plugin::MujocoError& e) {
-    divergence_ = Divergence{d_->time, e.what()};
+    divergence_ = Divergence{t0, e.what()};
     return false;
   }
-  return check_divergence();
+  return check_divergence(t0);
 }
 
 Sample Simulation::sample() {
@@ -182,6 +199,18 @@ Sample Simulation::sample() {
     s.thrust_N[i] = d_->actuator_force[a];
     s.u[i] = d_->ctrl[a];
     s.thrust_sum_N += s.thrust_N[i];
+  }
+  const control::Measurement est = plugin_->estimate(m_, d_);
+  s.est_p_W = est.p_W;
+  s.est_v_W = est.v_W;
+  s.est_euler_rad = control::euler_zyx_from_rotation(est.R_WB);
+  if (plugin_->sensors_enabled() && plugin_->estimator_state(d_).initialized != 0.0) {
+    double q[4];
+    plugin_->estimator().tilts(plugin_->estimator_state(d_), q);
+    for (int k = 0; k < 4; ++k) s.est_tilt_rad[k] = q[k];
+    s.uwb_dropout = plugin_->sensors().uwb_in_dropout(d_->time);
+  } else {
+    for (int k = 0; k < 4; ++k) s.est_tilt_rad[k] = s.tilt_rad[k];
   }
   s.lateral_scale = cs.lateral_scale;
   s.torque_scale = cs.torque_scale;

@@ -27,6 +27,10 @@ struct Sample {
   std::array<double, 6> u{};             // commanded ESC input
   std::array<double, 2> rotor_axis_tilt_rad{};  // angle of each frame's axis from world vertical
   double thrust_sum_N = 0.0;
+  // What the controller sees (the estimator's output in sensors mode, the truth in ideal mode).
+  control::Vec3 est_p_W, est_v_W, est_euler_rad;
+  std::array<double, 4> est_tilt_rad{};
+  bool uwb_dropout = false;      // a UWB dropout window is active
   double lateral_scale = 1.0, torque_scale = 1.0;
   bool attitude_ref_clamped = false, mixer_saturated = false;
 };
@@ -65,7 +69,7 @@ class Simulation {
   Simulation() = default;
   void set_initial_state();
   void apply_pushes();
-  bool check_divergence();
+  bool check_divergence(double t_step_start_s);
 
   Scenario sc_;
   VehicleVariant variant_ = VehicleVariant::kNominal;

@@ -16,6 +16,8 @@ std::string TraceWriter::header() {
   for (const char* col : {"omega_", "thrust_", "u_"})
     for (int i = 1; i <= 6; ++i) h += std::string(",") + col + std::to_string(i);
   h += ",thrust_sum,pos_err,lateral_scale,torque_scale,att_ref_clamped,mixer_saturated";
+  h += ",est_x,est_y,est_z,est_vx,est_vy,est_vz,est_roll_deg,est_pitch_deg,est_yaw_deg,"
+       "est_top_roll_deg,est_top_pitch_deg,est_bottom_roll_deg,est_bottom_pitch_deg,uwb_dropout";
   return h;
 }
 
@@ -46,6 +48,11 @@ void TraceWriter::write(const Sample& s) {
   put(s.torque_scale);
   put(s.attitude_ref_clamped ? 1.0 : 0.0);
   put(s.mixer_saturated ? 1.0 : 0.0);
+  for (int k = 0; k < 3; ++k) put(s.est_p_W[k]);
+  for (int k = 0; k < 3; ++k) put(s.est_v_W[k]);
+  for (int k = 0; k < 3; ++k) put(s.est_euler_rad[k] * kDeg);
+  for (double a : s.est_tilt_rad) put(a * kDeg);
+  put(s.uwb_dropout ? 1.0 : 0.0);
   std::fputc('\n', f);
 }
 

@@ -14,6 +14,7 @@ using control::Vec3;
 
 std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, std::string* error) {
   std::unique_ptr<VehiclePlugin> p(new VehiclePlugin());
+  p->model_for_sensors_ = m;
   if (!read_vehicle_model(m, UserdataLayout::kTotal, &p->vehicle_, error)) return nullptr;
   if (m->nu > kMaxActuators) {
     *error = "model has " + std::to_string(m->nu) + " actuators; allowed: <= " + std::to_string(kMaxActuators);
@@ -34,6 +35,63 @@ void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> co
 void VehiclePlugin::init_data(mjData* d) const {
   const control::ControllerState s;
   std::memcpy(d->userdata + UserdataLayout::kControllerOffset, &s, sizeof(s));
+  const SensorState ss;
+  std::memcpy(d->userdata + UserdataLayout::kSensorOffset, &ss, sizeof(ss));
+  const control::EstimatorState es;
+  std::memcpy(d->userdata + UserdataLayout::kEstimatorOffset, &es, sizeof(es));
+}
+
+bool VehiclePlugin::set_sensors(const SensorConfig& config, const control::EstimatorSettings& estimator,
+                                std::string* error) {
+  sensors_enabled_ = false;
+  if (config.mode == SensingMode::kIdeal) return true;
+  if (!sensors_.bind(model_for_sensors_, config, error)) return false;
+  estimator_ = control::Estimator(estimator);
+  sensors_enabled_ = true;
+  return true;
+}
+
+SensorState VehiclePlugin::sensor_state(const mjData* d) const {
+  SensorState s;
+  std::memcpy(&s, d->userdata + UserdataLayout::kSensorOffset, sizeof(s));
+  return s;
+}
+
+control::EstimatorState VehiclePlugin::estimator_state(const mjData* d) const {
+  control::EstimatorState s;
+  std::memcpy(&s, d->userdata + UserdataLayout::kEstimatorOffset, sizeof(s));
+  return s;
+}
+
+control::Measurement VehiclePlugin::estimate(const mjModel* m, const mjData* d) const {
+  const control::Measurement truth = ideal_measurement(m, d, vehicle_);
+  if (!sensors_enabled_) return truth;
+  const control::EstimatorState es = estimator_state(d);
+  if (es.initialized == 0.0) return truth;
+  control::Measurement out = estimator_.output(es);
+  out.top.rotor_speed_sum_rad_s = truth.top.rotor_speed_sum_rad_s;  // ESC RPM telemetry
+  out.bottom.rotor_speed_sum_rad_s = truth.bottom.rotor_speed_sum_rad_s;
+  return out;
+}
+
+control::Measurement VehiclePlugin::sense(const mjModel* m, mjData* d) const {
+  SensorState ss = sensor_state(d);
+  control::EstimatorState es = estimator_state(d);
+  control::EstimatorInput in;
+  control::BootInput boot;
+  bool booted = false;
+  sensors_.sample(m, d, ss, &in, &boot, &booted);
+  if (booted) estimator_.initialize(boot, es);
+  estimator_.step(in, es);
+  std::memcpy(d->userdata + UserdataLayout::kSensorOffset, &ss, sizeof(ss));
+  std::memcpy(d->userdata + UserdataLayout::kEstimatorOffset, &es, sizeof(es));
+  control::Measurement out = estimator_.output(es);
+  for (int f = 0; f < 2; ++f) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) sum += d->act[vehicle_.rotor_ids[3 * f + k].act_adr];
+    (f == 0 ? out.top : out.bottom).rotor_speed_sum_rad_s = sum;  // ESC RPM telemetry
+  }
+  return out;
 }
 
 control::ControllerState VehiclePlugin::controller_state(const mjData* d) const {
@@ -53,7 +111,13 @@ mjtNum VehiclePlugin::act_gain(const mjModel*, const mjData* d, int actuator) co
   // component turns the same force into the drag torque -/+ kappa f about that axis.
   const int i = rotor_of_actuator(actuator);
   if (i < 0) return 0.0;
-  return vehicle_.rotors[i].C_L * d->act[vehicle_.rotor_ids[i].act_adr];
+  const double scale = d->time >= fault_time_s_[i] ? fault_scale_[i] : 1.0;
+  return scale * vehicle_.rotors[i].C_L * d->act[vehicle_.rotor_ids[i].act_adr];
+}
+
+void VehiclePlugin::set_rotor_faults(const std::array<double, 6>& t_fail_s, const std::array<double, 6>& thrust_scale) {
+  fault_time_s_ = t_fail_s;
+  fault_scale_ = thrust_scale;
 }
 
 void VehiclePlugin::passive(const mjModel* m, mjData* d) const {
@@ -89,8 +153,11 @@ void VehiclePlugin::passive(const mjModel* m, mjData* d) const {
 }
 
 void VehiclePlugin::control(const mjModel* m, mjData* d) const {
+  if (!controller_ && !sensors_enabled_) return;
+  const control::Measurement meas = sensors_enabled_ ? sense(m, d)
+                                    : measurement_   ? measurement_(m, d)
+                                                     : ideal_measurement(m, d, vehicle_);
   if (!controller_) return;
-  const control::Measurement meas = measurement_ ? measurement_(m, d) : ideal_measurement(m, d, vehicle_);
   const control::ReferenceSample ref = control::evaluate_reference(reference_, d->time);
   control::ControllerState s = controller_state(d);
   if (controller_->step(d->time, meas, ref, s))

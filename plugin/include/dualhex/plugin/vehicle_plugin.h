@@ -12,6 +12,7 @@
 // It never writes xfrc_applied or qfrc_applied: those stay free for users and tests.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -19,19 +20,25 @@
 #include <mujoco/mujoco.h>
 
 #include "dualhex/controller/controller.h"
+#include "dualhex/controller/estimator.h"
 #include "dualhex/controller/reference.h"
+#include "dualhex/plugin/sensors.h"
 #include "dualhex/plugin/vehicle_model.h"
 
 namespace dualhex::plugin {
 
 // Where the plugin's state sits in d->userdata (doubles).
+// The sensor and estimator states follow the controller's (used in sensors mode; the space is
+// always reserved so one model serves both modes).
 struct UserdataLayout {
   static constexpr int kControllerOffset = 0;
-  static constexpr int kTotal = control::kControllerStateDoubles;
+  static constexpr int kSensorOffset = kControllerOffset + control::kControllerStateDoubles;
+  static constexpr int kEstimatorOffset = kSensorOffset + kSensorStateDoubles;
+  static constexpr int kTotal = kEstimatorOffset + control::kEstimatorStateDoubles;
 };
 
-// Source of the measurement the controller sees (ideal truth by default). Called in
-// mjcb_control; must be a pure function of (m, d) so repeated calls agree.
+// Source of the measurement the controller sees (ideal truth by default). Called where the
+// controller runs (start of mjcb_passive); must be a pure function of (m, d) so repeated calls agree.
 using MeasurementFn = std::function<control::Measurement(const mjModel*, const mjData*)>;
 
 class VehiclePlugin {
@@ -39,10 +46,27 @@ class VehiclePlugin {
   // Reads and validates the vehicle in m. Returns null and sets *error on a bad model.
   static std::unique_ptr<VehiclePlugin> create(const mjModel* m, std::string* error);
 
-  // The seam for the controller: once set, mjcb_control asks it for rotor commands whenever a
+  // The seam for the controller: once set, the step asks it for rotor commands whenever a
   // loop is due (by d->time). Without one, d->ctrl is left to the caller.
   void set_controller(std::shared_ptr<const control::Controller> controller, control::ReferenceSpec reference,
                       MeasurementFn measurement = nullptr);
+
+  // Sensors mode: the controller reads the estimator's output, computed just before it from
+  // the sensor models (sensors.h) before the controller runs. Ideal mode (the default, or
+  // config.mode == kIdeal): the truth. False and *error if the model lacks the sensors.
+  bool set_sensors(const SensorConfig& config, const control::EstimatorSettings& estimator, std::string* error);
+  bool sensors_enabled() const { return sensors_enabled_; }
+  const SensorSuite& sensors() const { return sensors_; }
+  const control::Estimator& estimator() const { return estimator_; }
+  // What the controller sees in d: the estimate (sensors mode; valid once the step's callbacks ran)
+  // or the truth (ideal mode).
+  control::Measurement estimate(const mjModel* m, const mjData* d) const;
+  SensorState sensor_state(const mjData* d) const;
+  control::EstimatorState estimator_state(const mjData* d) const;
+
+  // Rotor faults: from time t_fail_s[i] on, rotor i (0-based) makes thrust_scale[i] of its
+  // thrust and drag (a lost or damaged propeller). A pure function of d->time: deterministic.
+  void set_rotor_faults(const std::array<double, 6>& t_fail_s, const std::array<double, 6>& thrust_scale);
 
   const VehicleModel& vehicle() const { return vehicle_; }
   VehicleModel& mutable_vehicle() { return vehicle_; }
@@ -71,6 +95,15 @@ class VehiclePlugin {
   std::shared_ptr<const control::Controller> controller_;
   control::ReferenceSpec reference_;
   MeasurementFn measurement_;
+  std::array<double, 6> fault_time_s_{kNever, kNever, kNever, kNever, kNever, kNever};
+  std::array<double, 6> fault_scale_{1, 1, 1, 1, 1, 1};
+  static constexpr double kNever = 1e300;
+  const mjModel* model_for_sensors_ = nullptr;  // the model create() validated (ids are resolved on it)
+  bool sensors_enabled_ = false;
+  SensorSuite sensors_;
+  control::Estimator estimator_;
+  // Runs the sensors and the estimator (idempotent at one time) and returns the estimate.
+  control::Measurement sense(const mjModel* m, mjData* d) const;
 };
 
 // Registers p for m (and installs the process-wide callbacks once). The registration ends

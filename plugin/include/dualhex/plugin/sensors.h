@@ -1,0 +1,157 @@
+// Sensor models of the paper's vehicle (issue 5): UWB position/velocity, a BMI088 IMU on the
+// fuselage and an MPU6050 on each frame. Readings come from MuJoCo's own sensors and state
+// (gyro sensordata, framepos of the UWB tag site, the IMU site's velocity) plus noise, bias,
+// quantisation and saturation; figures and their sources in plugin/README.md ("Sensors").
+//
+// Every evolving quantity (biases, last sample indices, the UWB latency queue, the RNG) is in
+// SensorState, plain doubles in mjData::userdata. Sampling is scheduled by d->time: sensor k
+// samples when t passes k / rate, so repeated mj_forward at one time samples nothing new.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "dualhex/controller/estimator.h"
+
+namespace dualhex::plugin {
+
+// ---------------------------------------------------------------------------------------
+// Random numbers: xoshiro256** (Blackman and Vigna), seeded by splitmix64; the 4 words are kept
+// as 8 doubles of 32 bits each (exact integers) so the state is plain numbers in mjData.
+// Normal deviates by Box-Muller from two uniforms: a fixed algorithm, unlike std::normal_distribution.
+struct RngState {
+  double w[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+};
+void rng_seed(RngState& s, std::uint64_t seed);
+std::uint64_t rng_next(RngState& s);
+double rng_uniform(RngState& s);   // in (0, 1)
+double rng_normal(RngState& s);    // N(0, 1)
+
+// ---------------------------------------------------------------------------------------
+// Parameters (immutable, from the scenario).
+
+struct ImuParams {
+  std::string part;                     // for documentation: "BMI088", "MPU6050"
+  double rate_hz = 1000.0;              // output data rate
+  double gyro_noise_density = 0.0;      // rad/s/sqrt(Hz)
+  double gyro_bias_turn_on = 0.0;       // rad/s, std of the constant offset left after the boot calibration
+  double gyro_bias_instability = 0.0;   // rad/s, stationary std of the Gauss-Markov drift
+  double gyro_bias_tau_s = 100.0;       // s, its correlation time
+  double gyro_range = 0.0;              // rad/s, saturation
+  double accel_noise_density = 0.0;     // m/s^2/sqrt(Hz)
+  double accel_bias_turn_on = 0.0;      // m/s^2
+  double accel_bias_instability = 0.0;  // m/s^2
+  double accel_bias_tau_s = 100.0;      // s
+  double accel_range = 0.0;             // m/s^2
+  int bits = 16;                        // ADC resolution (both): LSB = 2 range / 2^bits
+};
+ImuParams bmi088_defaults();
+ImuParams mpu6050_defaults();
+
+struct UwbParams {
+  double rate_hz = 50.0;
+  double position_std_m = 0.03;    // white noise per fix, each axis
+  double velocity_std_m_s = 0.05;  // of the velocity the tag reports
+  double latency_s = 0.02;         // fix delivered this long after its measurement time
+  double bias_std_m = 0.01;        // stationary std of the slowly varying (Gauss-Markov) bias, each axis
+  double bias_tau_s = 20.0;        // its correlation time
+};
+
+struct Dropout {
+  double start_s = 0.0;
+  double duration_s = 0.0;
+};
+
+enum class SensingMode { kIdeal, kSensors };
+
+struct SensorConfig {
+  SensingMode mode = SensingMode::kIdeal;
+  std::uint64_t seed = 1;
+  ImuParams imu[3] = {bmi088_defaults(), mpu6050_defaults(), mpu6050_defaults()};  // fuselage, top, bottom
+  UwbParams uwb;
+  std::vector<Dropout> uwb_dropouts;
+  double noise_bandwidth_fraction = 0.5;  // white-noise bandwidth as a fraction of the rate (0.5: Nyquist)
+};
+
+// Checks ranges that depend on the configuration as a whole (latency vs the estimator's history,
+// rates vs the physics). Empty string when fine.
+std::string validate_sensor_config(const SensorConfig& c, const control::EstimatorSettings& e, double timestep_s);
+
+// The estimator's settings matched to the sensors (measurement noise of the UWB).
+control::EstimatorSettings estimator_settings_for(const SensorConfig& c, control::EstimatorSettings base);
+
+// ---------------------------------------------------------------------------------------
+// State.
+
+constexpr int kUwbQueue = 6;
+
+struct ImuState {
+  double last_index = -1.0;     // last sample index (t = index / rate)
+  double gyro_bias[3] = {0, 0, 0};   // turn-on offset + drift, rad/s
+  double accel_bias[3] = {0, 0, 0};  // m/s^2
+  double gyro_drift[3] = {0, 0, 0};
+  double accel_drift[3] = {0, 0, 0};
+  double v_prev_W[3] = {0, 0, 0};    // site velocity at the last sample (for the specific force)
+  double gyro[3] = {0, 0, 0};        // last reading
+  double accel[3] = {0, 0, 0};
+};
+
+struct UwbSample {
+  double t_s = 0.0;
+  double p[3] = {0, 0, 0};
+  double v[3] = {0, 0, 0};
+};
+
+struct UwbState {
+  double last_index = -1.0;
+  double bias[3] = {0, 0, 0};
+  double count = 0.0;            // samples waiting in the queue
+  UwbSample queue[kUwbQueue];    // oldest first
+  double delivered = 0.0, dropped = 0.0;
+};
+
+struct SensorState {
+  double initialized = 0.0;
+  RngState rng;
+  ImuState imu[3];
+  UwbState uwb;
+};
+static_assert(std::is_trivially_copyable_v<SensorState>, "SensorState must be memcpy-able");
+static_assert(sizeof(SensorState) % sizeof(double) == 0, "SensorState must be whole doubles");
+constexpr int kSensorStateDoubles = sizeof(SensorState) / sizeof(double);
+
+// ---------------------------------------------------------------------------------------
+// The sensor suite bound to one model.
+
+class SensorSuite {
+ public:
+  // Resolves the MJCF sensors and sites: gyros fuselage_gyro / top_gyro / bottom_gyro on sites
+  // imu_fuselage / imu_top / imu_bottom, the UWB tag at site imu_fuselage (framepos fuselage_pos
+  // if present). False and *error if missing.
+  bool bind(const mjModel* m, const SensorConfig& config, std::string* error);
+  const SensorConfig& config() const { return config_; }
+
+  // Samples whatever is due at d->time into in (fresh flags, delivered fixes). On the first
+  // call (state not initialised) it seeds the RNG, draws the turn-on biases and fills *boot.
+  void sample(const mjModel* m, const mjData* d, SensorState& s, control::EstimatorInput* in,
+              control::BootInput* boot, bool* booted) const;
+
+  bool uwb_in_dropout(double t_s) const;
+
+ private:
+  void sample_imu(const mjModel* m, const mjData* d, int k, SensorState& s, control::ImuSample* out) const;
+  void uwb_truth(const mjModel* m, const mjData* d, double p[3], double v[3]) const;
+  double noise_std(double density, double rate_hz) const;
+
+  SensorConfig config_;
+  int gyro_adr_[3] = {-1, -1, -1};
+  int site_[3] = {-1, -1, -1};
+  int uwb_site_ = -1;
+  int uwb_pos_adr_ = -1;
+};
+
+}  // namespace dualhex::plugin

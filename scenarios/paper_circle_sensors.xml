@@ -1,0 +1,17 @@
+<!-- The paper's section V circle (scenarios/paper_circle.xml) flown on the estimate: UWB
+     position (50 Hz, 3 cm, 20 ms late, a slowly varying 1 cm bias), a BMI088 on the fuselage
+     and an MPU6050 on each frame, all at their datasheet noise (plugin/README.md, "Sensors").
+     Limits from issue 5. -->
+<scenario name="paper_circle_sensors" description="Paper circle on UWB + IMU estimates (issue 5)">
+  <model file="../models/scene.xml"/>
+  <simulation duration="30" timestep="0.001" trace_rate="100" settle_time="10"/>
+  <initial position="1.3 3.5 0" attitude="1 -1 0" on_ground="true"/>
+  <reference>
+    <circle center="2.3 3.5 1.5" radius="1" period="10" phase="0"/>
+  </reference>
+  <sensors mode="sensors" seed="1"/>
+  <expect metric="position_rms_m" max="0.05"/>
+  <expect metric="roll_pitch_max_deg" max="1.5"/>
+  <expect metric="max_frame_tilt_deg" max="20"/>
+  <expect metric="est_position_rms_m" max="0.05"/>
+</scenario>

@@ -1,0 +1,20 @@
+<!-- The sensors circle (paper_circle_sensors.xml) with the UWB silent for 1 s at t = 15 s: the
+     position filter predicts on the fuselage accelerometer alone, then takes the fixes again.
+     Issue 5: the position error stays below 0.15 m and recovers within 2 s
+     (dropout_recovery_time_s: time after the dropout until the error stays below 0.05 m). -->
+<scenario name="uwb_dropout" description="Paper circle on the estimate with a 1 s UWB dropout (issue 5)">
+  <model file="../models/scene.xml"/>
+  <simulation duration="25" timestep="0.001" trace_rate="100" settle_time="10"/>
+  <initial position="1.3 3.5 0" attitude="1 -1 0" on_ground="true"/>
+  <reference>
+    <circle center="2.3 3.5 1.5" radius="1" period="10" phase="0"/>
+  </reference>
+  <sensors mode="sensors" seed="2">
+    <dropout sensor="uwb" start="15" duration="1"/>
+  </sensors>
+  <expect metric="position_max_m" max="0.15"/>
+  <expect metric="dropout_position_max_m" max="0.15"/>
+  <expect metric="dropout_recovery_time_s" max="2"/>
+  <expect metric="roll_pitch_max_deg" max="1.5"/>
+  <expect metric="max_frame_tilt_deg" max="20"/>
+</scenario>

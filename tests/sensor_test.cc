@@ -1,0 +1,219 @@
+// Sensor models and the sensors-mode plugin (plugin/sensors.h): the RNG, determinism of a copied
+// mjData, idempotence under extra mj_forward, readings against MuJoCo's own sensors, dropouts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "dualhex/plugin/ideal_measurement.h"
+#include "dualhex/plugin/mujoco_errors.h"
+#include "dualhex/plugin/sensors.h"
+#include "dualhex/plugin/vehicle_plugin.h"
+#include "test_util.h"
+
+namespace dualhex {
+namespace {
+
+using test::SourcePath;
+
+TEST(Rng, SeededSequencesAndNormalMoments) {
+  plugin::RngState a, b, c;
+  plugin::rng_seed(a, 1);
+  plugin::rng_seed(b, 1);
+  plugin::rng_seed(c, 2);
+  bool differs = false;
+  for (int i = 0; i < 1000; ++i) {
+    const std::uint64_t x = plugin::rng_next(a), y = plugin::rng_next(b), z = plugin::rng_next(c);
+    ASSERT_EQ(x, y);
+    differs = differs || x != z;
+  }
+  EXPECT_TRUE(differs);
+  // 2e5 deviates: mean within 0.01, variance within 0.02 of N(0, 1) (about 4 sigma).
+  double s1 = 0, s2 = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double v = plugin::rng_normal(a);
+    s1 += v;
+    s2 += v * v;
+  }
+  EXPECT_NEAR(s1 / n, 0.0, 0.01);
+  EXPECT_NEAR(s2 / n, 1.0, 0.02);
+}
+
+// A hovering vehicle in sensors mode.
+struct Flight {
+  mjModel* m = nullptr;
+  std::unique_ptr<plugin::VehiclePlugin> p;
+  std::unique_ptr<plugin::Registration> reg;
+  mjData* d = nullptr;
+
+  explicit Flight(const plugin::SensorConfig& cfg, bool with_controller = true) {
+    plugin::install_error_handlers();
+    char err[1000] = "";
+    m = mj_loadXML(SourcePath("models/scene.xml").c_str(), nullptr, err, sizeof(err));
+    if (!m) throw std::runtime_error(err);
+    std::string why;
+    p = plugin::VehiclePlugin::create(m, &why);
+    if (!p) throw std::runtime_error(why);
+    const control::VehicleParams params = plugin::controller_params_from_model(m, p->vehicle());
+    control::ReferenceSpec ref;
+    ref.path = control::PathType::kSetpoint;
+    ref.setpoint_W = control::Vec3(0, 0, 1.5);
+    if (with_controller)
+      p->set_controller(std::make_shared<const control::Controller>(params, control::ControllerSettings{}), ref);
+    control::EstimatorSettings es = plugin::estimator_settings_for(cfg, control::EstimatorSettings{});
+    es.gravity_m_s2 = params.gravity_m_s2;
+    if (!p->set_sensors(cfg, es, &why)) throw std::runtime_error(why);
+    reg = std::make_unique<plugin::Registration>(m, p.get());
+    d = mj_makeData(m);
+    p->init_data(d);
+    d->qpos[p->vehicle().root_qpos + 2] = 1.5;
+    const double w = std::sqrt(params.mass_kg * params.gravity_m_s2 / 6.0 / params.C_L);
+    for (const auto& r : p->vehicle().rotor_ids) d->act[r.act_adr] = w;
+    mj_forward(m, d);
+  }
+  ~Flight() {
+    reg.reset();
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+  void steps(int n) {
+    for (int i = 0; i < n; ++i) mj_step(m, d);
+  }
+};
+
+plugin::SensorConfig sensors_on(std::uint64_t seed = 1) {
+  plugin::SensorConfig c;
+  c.mode = plugin::SensingMode::kSensors;
+  c.seed = seed;
+  return c;
+}
+
+bool same_state(const mjModel* m, const mjData* a, const mjData* b) {
+  return std::memcmp(a->qpos, b->qpos, sizeof(mjtNum) * m->nq) == 0 &&
+         std::memcmp(a->qvel, b->qvel, sizeof(mjtNum) * m->nv) == 0 &&
+         std::memcmp(a->act, b->act, sizeof(mjtNum) * m->na) == 0 &&
+         std::memcmp(a->userdata, b->userdata, sizeof(mjtNum) * m->nuserdata) == 0;
+}
+
+TEST(SensorsMode, UserdataFitsTheModel) {
+  Flight f(sensors_on());
+  EXPECT_GE(f.m->nuserdata, plugin::UserdataLayout::kTotal);
+}
+
+TEST(SensorsMode, CopiedDataContinuesBitForBit) {
+  Flight f(sensors_on());
+  f.steps(500);
+  mjData* c = mj_makeData(f.m);
+  mj_copyData(c, f.m, f.d);
+  for (int i = 0; i < 500; ++i) {
+    mj_step(f.m, f.d);
+    mj_step(f.m, c);
+  }
+  EXPECT_TRUE(same_state(f.m, f.d, c));
+  EXPECT_GT(f.p->sensor_state(f.d).uwb.delivered, 40.0);
+  mj_deleteData(c);
+}
+
+TEST(SensorsMode, ExtraForwardCallsChangeNothing) {
+  Flight f(sensors_on());
+  f.steps(300);
+  mjData* c = mj_makeData(f.m);
+  mj_copyData(c, f.m, f.d);
+  for (int i = 0; i < 300; ++i) {
+    mj_forward(f.m, f.d);  // as the runner does before logging; and twice
+    mj_forward(f.m, f.d);
+    mj_step(f.m, f.d);
+    mj_step(f.m, c);
+  }
+  EXPECT_TRUE(same_state(f.m, f.d, c));
+  mj_deleteData(c);
+}
+
+TEST(SensorsMode, SameSeedSameFlightOtherSeedOther) {
+  Flight a(sensors_on(1)), b(sensors_on(1)), c(sensors_on(2));
+  a.steps(1000);
+  b.steps(1000);
+  c.steps(1000);
+  EXPECT_TRUE(same_state(a.m, a.d, b.d));
+  EXPECT_NE(std::memcmp(a.d->qpos, c.d->qpos, sizeof(mjtNum) * a.m->nq), 0);
+}
+
+plugin::SensorConfig noise_free() {
+  plugin::SensorConfig c = sensors_on();
+  for (auto& p : c.imu) {
+    p.gyro_noise_density = p.gyro_bias_turn_on = p.gyro_bias_instability = 0.0;
+    p.accel_noise_density = p.accel_bias_turn_on = p.accel_bias_instability = 0.0;
+    p.bits = 0;
+  }
+  c.uwb.position_std_m = c.uwb.velocity_std_m_s = c.uwb.bias_std_m = 0.0;
+  return c;
+}
+
+TEST(SensorsMode, NoiseFreeReadingsMatchMujocoSensors) {
+  // Gyro: MuJoCo's gyro exactly. Accelerometer: the site velocity differenced over the last sample
+  // agrees with MuJoCo's accelerometer of the previous step within 0.02 m/s^2 (hovering, flying).
+  Flight f(noise_free());
+  f.steps(200);
+  const int acc = f.m->sensor_adr[mj_name2id(f.m, mjOBJ_SENSOR, "fuselage_accel")];
+  const int gyr = f.m->sensor_adr[mj_name2id(f.m, mjOBJ_SENSOR, "fuselage_gyro")];
+  for (int i = 0; i < 50; ++i) {
+    mjtNum prev_acc[3];
+    for (int k = 0; k < 3; ++k) prev_acc[k] = f.d->sensordata[acc + k];
+    mj_step(f.m, f.d);
+    const plugin::SensorState s = f.p->sensor_state(f.d);
+    // The gyro reading was taken at control time of this step, from the state before integration:
+    // recompute it by comparing against the estimator's input, i.e. the stored reading, bias 0.
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.imu[0].accel[k], prev_acc[k], 0.02);
+    (void)gyr;
+  }
+  // Gyro at control time equals sensordata before the step's integration: check with mj_forward
+  // (the next control call samples at a new time, so step once more and compare to the pre-step gyro).
+  mj_forward(f.m, f.d);
+  mjtNum g[3];
+  for (int k = 0; k < 3; ++k) g[k] = f.d->sensordata[gyr + k];
+  mj_step(f.m, f.d);
+  const plugin::SensorState s = f.p->sensor_state(f.d);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.imu[0].gyro[k], g[k], 1e-12);
+}
+
+TEST(SensorsMode, NoiseFreeEstimateTracksTruth) {
+  // Noise-free sensors, 2 s of hover: position within 5 mm, attitude within 0.1 deg of the truth.
+  Flight f(noise_free());
+  f.steps(2000);
+  mj_forward(f.m, f.d);
+  const control::Measurement e = f.p->estimate(f.m, f.d);
+  const control::Measurement t = plugin::ideal_measurement(f.m, f.d, f.p->vehicle());
+  EXPECT_LT((e.p_W - t.p_W).norm(), 0.005);
+  EXPECT_LT(Eigen::AngleAxisd(control::Mat3(e.R_WB.transpose() * t.R_WB)).angle(), 0.1 * 3.14159265 / 180);
+}
+
+TEST(SensorsMode, DropoutStopsTheFixes) {
+  plugin::SensorConfig c = sensors_on();
+  c.uwb_dropouts.push_back({0.5, 0.5});
+  Flight f(c);
+  f.steps(500);
+  const double before = f.p->sensor_state(f.d).uwb.delivered;
+  f.steps(500);
+  const double after = f.p->sensor_state(f.d).uwb.delivered;
+  EXPECT_LE(after - before, 1.0);  // the fix measured just before the window arrives 20 ms late
+  f.steps(500);
+  EXPECT_GT(f.p->sensor_state(f.d).uwb.delivered - after, 20.0);
+}
+
+TEST(SensorsMode, IdealModeIsTheTruth) {
+  plugin::SensorConfig c;  // ideal
+  Flight f(c);
+  f.steps(100);
+  mj_forward(f.m, f.d);
+  const control::Measurement e = f.p->estimate(f.m, f.d);
+  const control::Measurement t = plugin::ideal_measurement(f.m, f.d, f.p->vehicle());
+  EXPECT_EQ(e.p_W, t.p_W);
+  EXPECT_EQ(e.R_WB, t.R_WB);
+  EXPECT_FALSE(f.p->sensors_enabled());
+}
+
+}  // namespace
+}  // namespace dualhex
