@@ -16,3 +16,5 @@ target_link_libraries(dualhex_controller PUBLIC Eigen3::Eigen)
 # Eigen's fixed-size types need no alignment tricks when not vectorised across
 # structs we memcpy into mjData; keep them unaligned so a state struct is a plain bag of doubles.
 target_compile_definitions(dualhex_controller PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=0)
+# Issue 8 (efficiency): rotor power model, general allocation, rigid-multirotor controller.
+target_sources(dualhex_controller PRIVATE src/power_model.cc src/general_allocation.cc src/rigid_controller.cc)

@@ -12,3 +12,5 @@ add_library(dualhex_plugin SHARED
 )
 target_include_directories(dualhex_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dualhex_plugin PUBLIC dualhex_controller mujoco::mujoco PRIVATE Threads::Threads)
+# Issue 8 (efficiency): the rigid multirotor (fixed-tilt / coplanar hexarotor) in MuJoCo.
+target_sources(dualhex_plugin PRIVATE src/rigid_multirotor.cc)

@@ -64,3 +64,6 @@ set_tests_properties(slurm_sweep PROPERTIES TIMEOUT 300 LABELS slurm SKIP_RETURN
 set(DUALHEX_TEST_LIBS dualhex_runner)
 dualhex_add_test(simulation_test simulation_test.cc)
 
+# Issue 8: power model, general allocation, the fixed-tilt comparison vehicles.
+set(DUALHEX_TEST_LIBS dualhex_efficiency)
+dualhex_add_test(efficiency_test efficiency_test.cc)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dualhex/controller/body_controller.h"
+#include "dualhex/controller/power_model.h"
 
 namespace dualhex::runner {
 namespace {
@@ -22,6 +23,10 @@ MetricsAccumulator::MetricsAccumulator(double settle_time_s, double mass_kg, dou
 
 void MetricsAccumulator::add(const Sample& s) {
   ++n_all_;
+  const double power_W = control::electrical_power_W(control::PowerModel(), s.thrust_N.data(), 6);
+  if (last_t_ >= 0.0) energy_J_ += power_W * (s.t_s - last_t_);
+  last_t_ = s.t_s;
+  if (s.t_s + 1e-9 >= settle_) power_sum_ += power_W;
   max_speed_ = std::max(max_speed_, s.v_W.norm());
   const double e_pos = (s.p_W - s.ref_p_W).norm();
   final_pos_err_ = e_pos;
@@ -103,6 +108,9 @@ std::map<std::string, double> MetricsAccumulator::finish(double wall_time_s, dou
     m["dropout_position_max_m"] = dropout_pos_max_;
     m["dropout_recovery_time_s"] = std::max(0.0, last_exceed_after_dropout_);
   }
+  m["mean_electrical_power_W"] = power_sum_ / n;  // after settle (hover_thrust_ratio: thrust sum / m g)
+  m["energy_J"] = energy_J_;                       // whole run, electrical
+  m["endurance_min"] = control::endurance_s(control::PowerModel(), power_sum_ / n) / 60.0;
   m["wall_time_s"] = wall_time_s;
   m["real_time_factor"] = wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0;
   return m;

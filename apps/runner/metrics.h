@@ -38,6 +38,8 @@ class MetricsAccumulator {
   double est_pos_sq_ = 0, est_pos_max_ = 0, est_att_sq_ = 0, est_tilt_sq_ = 0;
   std::vector<std::pair<double, double>> dropouts_;
   double dropout_pos_max_ = 0, last_exceed_after_dropout_ = -1;
+  // Electrical power of the applied thrusts (controller/power_model.h, issue 8).
+  double power_sum_ = 0, energy_J_ = 0, last_t_ = -1;
 };
 
 }  // namespace dualhex::runner
