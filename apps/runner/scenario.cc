@@ -2,6 +2,7 @@
 // attributes, malformed numbers, non-finite values and out-of-range values are errors with
 // "FILE:LINE: ELEMENT/ATTRIBUTE: problem; allowed: RANGE". No MuJoCo here.
 #include "runner/scenario.h"
+#include "runner/xml_reader.h"
 
 #include <tinyxml2.h>
 
@@ -23,6 +24,18 @@ namespace dualhex::runner {
 namespace {
 
 namespace fs = std::filesystem;
+using xml::any_finite;
+using xml::at_least;
+using xml::closed;
+using xml::fmt;
+using xml::is_name;
+using xml::join;
+using xml::kMaxNameLength;
+using xml::left_open;
+using xml::parse_number;
+using xml::Range;
+using xml::split_ws;
+using xml::trim;
 using control::ControllerSettings;
 using control::PidGains;
 using control::Vec3;
@@ -30,45 +43,9 @@ using control::Vec3;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kMaxSteps = 1e8;
-constexpr std::size_t kMaxNameLength = 100;
 
 // ---------------------------------------------------------------------------------------
 // Ranges and their text.
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-struct Range {
-  double min = -HUGE_VAL, max = HUGE_VAL;
-  bool min_exclusive = false, max_exclusive = false;
-  std::string unit;
-
-  bool contains(double v) const {
-    if (min_exclusive ? !(v > min) : !(v >= min)) return false;
-    if (max_exclusive ? !(v < max) : !(v <= max)) return false;
-    return true;
-  }
-  std::string text() const {
-    std::string s;
-    if (std::isinf(max)) {
-      s = (min_exclusive ? "> " : ">= ") + fmt(min);
-    } else if (std::isinf(min)) {
-      s = (max_exclusive ? "< " : "<= ") + fmt(max);
-    } else {
-      s = std::string(min_exclusive ? "(" : "[") + fmt(min) + ", " + fmt(max) + (max_exclusive ? ")" : "]");
-    }
-    if (!unit.empty()) s += " " + unit;
-    return s;
-  }
-};
-
-Range closed(double lo, double hi, std::string unit) { return Range{lo, hi, false, false, std::move(unit)}; }
-Range left_open(double lo, double hi, std::string unit) { return Range{lo, hi, true, false, std::move(unit)}; }
-Range at_least(double lo, std::string unit) { return Range{lo, HUGE_VAL, false, false, std::move(unit)}; }
-Range any_finite() { return Range{}; }
 
 Range range_of(const GainField& f) { return Range{f.min, f.max, f.min_exclusive, false, f.unit}; }
 
@@ -152,192 +129,11 @@ const GainEntry* find_gain(const std::string& name) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The parser. Errors are thrown as ParseError inside and caught in load_scenario.
+// The parser. Errors are thrown as xml::XmlError inside and caught in load_scenario.
 
-struct ParseError {
-  std::string message;
-};
-
-bool is_name(const std::string& s) {
-  if (s.empty() || s.size() > kMaxNameLength) return false;
-  for (char c : s)
-    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
-  return true;
-}
-
-std::string trim(const std::string& s) {
-  const char* ws = " \t\r\n";
-  const std::size_t b = s.find_first_not_of(ws);
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(ws) - b + 1);
-}
-
-std::vector<std::string> split_ws(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> out;
-  std::string w;
-  while (in >> w) out.push_back(w);
-  return out;
-}
-
-// A decimal number, fully consumed, finite. No hex, no inf/nan spelled out.
-bool parse_number(const std::string& text, double* v) {
-  if (text.empty()) return false;
-  for (char c : text)
-    if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size()) return false;
-  if (!std::isfinite(x)) return false;  // overflow gives inf
-  *v = x;
-  return true;
-}
-
-std::string join(std::initializer_list<const char*> names) {
-  std::string s;
-  for (const char* n : names) s += (s.empty() ? "" : ", ") + std::string(n);
-  return s;
-}
-
-class Parser {
+class Parser : public xml::Reader {
  public:
-  explicit Parser(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const tinyxml2::XMLElement* e, const std::string& field, const std::string& problem,
-                         const std::string& allowed) const {
-    std::string msg = file_;
-    if (e != nullptr && e->GetLineNum() > 0) msg += ":" + std::to_string(e->GetLineNum());
-    msg += ": " + field + ": " + problem;
-    if (!allowed.empty()) msg += "; allowed: " + allowed;
-    throw ParseError{msg};
-  }
-
-  static std::string field(const tinyxml2::XMLElement* e, const char* attr) {
-    return std::string(e->Name()) + "/" + attr;
-  }
-
-  // Unknown attributes are errors.
-  void check_attributes(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const {
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
-      bool known = false;
-      for (const char* n : allowed) known = known || std::strcmp(n, a->Name()) == 0;
-      if (!known)
-        fail(e, field(e, a->Name()), "unknown attribute",
-             allowed.size() == 0 ? std::string("no attributes") : join(allowed));
-    }
-  }
-
-  // Children must be elements of the given names (comments are fine; text is not).
-  void check_children(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const {
-    for (const tinyxml2::XMLNode* n = e->FirstChild(); n != nullptr; n = n->NextSibling()) {
-      if (n->ToComment() != nullptr) continue;
-      if (const tinyxml2::XMLText* t = n->ToText()) {
-        if (trim(t->Value() ? t->Value() : "").empty()) continue;
-        fail(e, e->Name(), "unexpected text \"" + trim(t->Value()).substr(0, 40) + "\"",
-             allowed.size() == 0 ? std::string("no content") : "elements " + join(allowed));
-      }
-      const tinyxml2::XMLElement* c = n->ToElement();
-      if (c == nullptr) fail(e, e->Name(), "unexpected XML node", "elements " + join(allowed));
-      bool known = false;
-      for (const char* name : allowed) known = known || std::strcmp(name, c->Name()) == 0;
-      if (!known)
-        fail(c, std::string(e->Name()) + "/" + c->Name(), "unknown element",
-             allowed.size() == 0 ? std::string("no child elements") : join(allowed));
-    }
-  }
-
-  // At most one child of that name; nullptr if none.
-  const tinyxml2::XMLElement* single(const tinyxml2::XMLElement* parent, const char* name) const {
-    const tinyxml2::XMLElement* c = parent->FirstChildElement(name);
-    if (c != nullptr && c->NextSiblingElement(name) != nullptr)
-      fail(c->NextSiblingElement(name), std::string(parent->Name()) + "/" + name,
-           "element given more than once (first at line " + std::to_string(c->GetLineNum()) + ")", "at most one");
-    return c;
-  }
-
-  static const char* text_of(const tinyxml2::XMLElement* e, const char* attr) { return e->Attribute(attr); }
-
-  void require(const tinyxml2::XMLElement* e, const char* attr, const std::string& what) const {
-    if (e->Attribute(attr) == nullptr) fail(e, field(e, attr), "missing (required)", what);
-  }
-
-  // A scalar in a range; false (and *v untouched) if the attribute is absent.
-  bool number(const tinyxml2::XMLElement* e, const char* attr, const Range& r, double* v) const {
-    const char* raw = e->Attribute(attr);
-    if (raw == nullptr) return false;
-    const std::string text = trim(raw);
-    double x = 0.0;
-    if (!parse_number(text, &x))
-      fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a finite number", r.text());
-    if (!r.contains(x)) fail(e, field(e, attr), text + " is out of range", r.text());
-    *v = x;
-    return true;
-  }
-
-  // n numbers separated by whitespace, each in the range.
-  bool vector(const tinyxml2::XMLElement* e, const char* attr, std::size_t n, const Range& r, double* v) const {
-    const char* raw = e->Attribute(attr);
-    if (raw == nullptr) return false;
-    const std::string allowed = std::to_string(n) + " numbers, each in " + r.text();
-    const std::vector<std::string> words = split_ws(raw);
-    if (words.size() != n)
-      fail(e, field(e, attr),
-           "\"" + std::string(raw) + "\" has " + std::to_string(words.size()) + " numbers, not " + std::to_string(n),
-           allowed);
-    std::vector<double> tmp(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::string where = " (component " + std::to_string(i + 1) + " of \"" + std::string(raw) + "\")";
-      if (!parse_number(words[i], &tmp[i])) fail(e, field(e, attr), "\"" + words[i] + "\" is not a finite number" + where, allowed);
-      if (!r.contains(tmp[i])) fail(e, field(e, attr), words[i] + " is out of range" + where, allowed);
-    }
-    for (std::size_t i = 0; i < n; ++i) v[i] = tmp[i];
-    return true;
-  }
-
-  bool vec3(const tinyxml2::XMLElement* e, const char* attr, const Range& r, Vec3* v) const {
-    double tmp[3];
-    if (!vector(e, attr, 3, r, tmp)) return false;
-    *v = Vec3(tmp[0], tmp[1], tmp[2]);
-    return true;
-  }
-
-  bool array6(const tinyxml2::XMLElement* e, const char* attr, const Range& r, std::array<double, 6>* v) const {
-    return vector(e, attr, 6, r, v->data());
-  }
-
-  bool boolean(const tinyxml2::XMLElement* e, const char* attr, bool* v) const {
-    const char* raw = e->Attribute(attr);
-    if (raw == nullptr) return false;
-    const std::string text = trim(raw);
-    if (text == "true") *v = true;
-    else if (text == "false") *v = false;
-    else fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a boolean", "true, false");
-    return true;
-  }
-
-  // One of the listed words; returns its index, or -1 if absent.
-  int choice(const tinyxml2::XMLElement* e, const char* attr, std::initializer_list<const char*> words) const {
-    const char* raw = e->Attribute(attr);
-    if (raw == nullptr) return -1;
-    const std::string text = trim(raw);
-    int i = 0;
-    for (const char* w : words) {
-      if (text == w) return i;
-      ++i;
-    }
-    fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a known value", join(words));
-  }
-
-  bool name(const tinyxml2::XMLElement* e, const char* attr, std::string* v) const {
-    const char* raw = e->Attribute(attr);
-    if (raw == nullptr) return false;
-    if (!is_name(raw))
-      fail(e, field(e, attr), "\"" + std::string(raw) + "\" is not a valid name",
-           "1 to " + std::to_string(kMaxNameLength) + " characters of [a-z0-9_]");
-    *v = raw;
-    return true;
-  }
+  using Reader::Reader;
 
   void parse(const tinyxml2::XMLDocument& doc, Scenario* s);
 
@@ -354,8 +150,6 @@ class Parser {
   void parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const;
   void keyframes(const tinyxml2::XMLElement* list, const char* child, std::vector<control::Keyframe>* out,
                  const std::function<control::Vec3(const tinyxml2::XMLElement*)>& value) const;
-
-  std::string file_;
 };
 
 const Range kPosition = closed(-1000.0, 1000.0, "m");
@@ -426,19 +220,19 @@ void Parser::parse(const tinyxml2::XMLDocument& doc, Scenario* s) {
 }
 
 void Parser::parse_model(const tinyxml2::XMLElement* root, const tinyxml2::XMLElement* e, Scenario* s) const {
-  std::string file = "../models/scene.xml";
+  std::string model_file = "../models/scene.xml";
   const std::string allowed = "an existing, readable MJCF file (relative paths: from the scenario file's directory)";
   if (e != nullptr) {
     check_attributes(e, {"file"});
     check_children(e, {});
     if (const char* f = e->Attribute("file")) {
-      file = f;
-      if (trim(file).empty()) fail(e, "model/file", "empty path", allowed);
+      model_file = f;
+      if (trim(model_file).empty()) fail(e, "model/file", "empty path", allowed);
     }
   }
-  fs::path p(file);
+  fs::path p(model_file);
   if (p.is_relative()) {
-    fs::path dir = fs::path(file_).parent_path();
+    fs::path dir = fs::path(file()).parent_path();
     p = dir / p;
   }
   p = p.lexically_normal();
@@ -830,7 +624,7 @@ bool load_scenario(const std::string& path, Scenario* out, std::string* error) {
     Parser(path).parse(doc, &s);
     if (out != nullptr) *out = std::move(s);
     return true;
-  } catch (const ParseError& e) {
+  } catch (const xml::XmlError& e) {
     *error = e.message;
   } catch (const std::exception& e) {
     *error = path + ": internal error while reading the scenario: " + e.what();

@@ -155,23 +155,32 @@ bool Reader::number(const tinyxml2::XMLElement* e, const char* attr, const Range
   return true;
 }
 
+namespace {
+// Parses the whitespace-separated numbers of raw into out, each in r; label names one item in
+// messages ("item", "component"), allowed is what the message offers.
+void parse_list(const Reader& reader, const tinyxml2::XMLElement* e, const char* attr, const Range& r,
+                const std::string& label, const std::string& allowed, std::vector<double>* out) {
+  const char* raw = e->Attribute(attr);
+  const std::vector<std::string> words = split_ws(raw);
+  out->assign(words.size(), 0.0);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string where = " (" + label + " " + std::to_string(i + 1) + " of \"" + std::string(raw) + "\")";
+    if (!parse_number(words[i], &(*out)[i]))
+      reader.fail(e, Reader::field(e, attr), "\"" + words[i] + "\" is not a finite number" + where, allowed);
+    if (!r.contains((*out)[i])) reader.fail(e, Reader::field(e, attr), words[i] + " is out of range" + where, allowed);
+  }
+}
+}  // namespace
+
 bool Reader::numbers(const tinyxml2::XMLElement* e, const char* attr, const Range& r, std::vector<double>* v) const {
   const char* raw = e->Attribute(attr);
   if (raw == nullptr) return false;
-  const std::vector<std::string> words = split_ws(raw);
-  if (words.empty()) fail(e, field(e, attr), "no numbers", "one or more numbers, each in " + r.text());
-  std::vector<double> tmp(words.size());
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    const std::string where = " (item " + std::to_string(i + 1) + " of \"" + std::string(raw) + "\")";
-    if (!parse_number(words[i], &tmp[i])) fail(e, field(e, attr), "\"" + words[i] + "\" is not a finite number" + where, r.text());
-    if (!r.contains(tmp[i])) fail(e, field(e, attr), words[i] + " is out of range" + where, r.text());
-  }
-  *v = tmp;
+  if (split_ws(raw).empty()) fail(e, field(e, attr), "no numbers", "one or more numbers, each in " + r.text());
+  parse_list(*this, e, attr, r, "item", r.text(), v);
   return true;
 }
 
 bool Reader::vector(const tinyxml2::XMLElement* e, const char* attr, std::size_t n, const Range& r, double* v) const {
-  std::vector<double> tmp;
   const char* raw = e->Attribute(attr);
   if (raw == nullptr) return false;
   const std::string allowed = std::to_string(n) + " numbers, each in " + r.text();
@@ -179,7 +188,8 @@ bool Reader::vector(const tinyxml2::XMLElement* e, const char* attr, std::size_t
   if (count != n)
     fail(e, field(e, attr), "\"" + std::string(raw) + "\" has " + std::to_string(count) + " numbers, not " + std::to_string(n),
          allowed);
-  numbers(e, attr, r, &tmp);
+  std::vector<double> tmp;
+  parse_list(*this, e, attr, r, "component", allowed, &tmp);
   for (std::size_t i = 0; i < n; ++i) v[i] = tmp[i];
   return true;
 }
