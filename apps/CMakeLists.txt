@@ -34,5 +34,6 @@ add_executable(dualhex-render
 target_include_directories(dualhex-render PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(dualhex-render PRIVATE dualhex_runner CLI11::CLI11 Threads::Threads ${OSMESA_LIB})
 
-# The efficiency comparison against fixed-tilt hexarotors (issue 8): docs/efficiency.md.
+# Benchmarks (issue 7): bench/README.md.
+add_subdirectory(bench)
 add_subdirectory(efficiency)

@@ -37,6 +37,7 @@ PACKAGES=(
   python3-numpy
   libbenchmark-dev
   libstb-dev
+  time
 )
 
 case "${1:-}" in

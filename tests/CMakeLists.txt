@@ -67,3 +67,8 @@ dualhex_add_test(simulation_test simulation_test.cc)
 # Issue 8: power model, general allocation, the fixed-tilt comparison vehicles.
 set(DUALHEX_TEST_LIBS dualhex_efficiency)
 dualhex_add_test(efficiency_test efficiency_test.cc)
+
+# A one-second smoke run of the benchmark program (timings are never asserted).
+add_test(NAME bench_smoke COMMAND dualhex-bench --benchmark_min_time=0.01
+         "--benchmark_filter=^BM_(BareStep|ClosedLoop|ControllerStep|LoadModel)")
+set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
