@@ -22,6 +22,13 @@ double Controller::rotor_speed_for_thrust(double thrust_N) const {
   return std::sqrt(std::fmax(thrust_N, 0.0) / params_.C_L);
 }
 
+bool Controller::due(double t_s, const ControllerState& s) const {
+  const double rates[3] = {settings_.position_rate_hz, settings_.attitude_rate_hz, settings_.frame_rate_hz};
+  for (int i = 0; i < 3; ++i)
+    if (tick_index(t_s, rates[i]) > s.last_tick[i]) return true;
+  return false;
+}
+
 bool Controller::step(double t_s, const Measurement& m, const ReferenceSample& ref, ControllerState& s) const {
   const double rates[3] = {settings_.position_rate_hz, settings_.attitude_rate_hz, settings_.frame_rate_hz};
   bool due[3];

@@ -154,6 +154,10 @@ void VehiclePlugin::passive(const mjModel* m, mjData* d) const {
 
 void VehiclePlugin::control(const mjModel* m, mjData* d) const {
   if (!controller_ && !sensors_enabled_) return;
+  // A second call at one instant (mjcb_control after mjcb_passive, or a repeated mj_forward)
+  // would compute the measurement only to find no loop due: d->ctrl and the mocap ghost already
+  // hold this instant's values. (Sensors mode keeps its own idempotent sampling.)
+  if (!sensors_enabled_ && !controller_->due(d->time, controller_state(d))) return;
   const control::Measurement meas = sensors_enabled_ ? sense(m, d)
                                     : measurement_   ? measurement_(m, d)
                                                      : ideal_measurement(m, d, vehicle_);

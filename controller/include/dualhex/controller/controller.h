@@ -76,6 +76,9 @@ class Controller {
   // if any loop ran. ref is the reference sampled at t_s.
   bool step(double t_s, const Measurement& m, const ReferenceSample& ref, ControllerState& s) const;
 
+  // Whether step() at t_s would run any loop (false on a repeated call at one time).
+  bool due(double t_s, const ControllerState& s) const;
+
   // Rotor speed command (rad/s) for a thrust (N): w = sqrt(f / C_L).
   double rotor_speed_for_thrust(double thrust_N) const;
 
