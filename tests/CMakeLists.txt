@@ -12,6 +12,7 @@ endfunction()
 set(DUALHEX_TEST_LIBS dualhex_controller)
 dualhex_add_test(controller_test controller_test.cc)
 dualhex_add_test(estimator_test estimator_test.cc)
+dualhex_add_test(controller_alloc_test controller_alloc_test.cc)
 
 set(DUALHEX_TEST_LIBS dualhex_plugin mujoco::mujoco Eigen3::Eigen)
 dualhex_add_test(model_test model_test.cc)
