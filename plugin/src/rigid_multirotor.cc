@@ -1,3 +1,4 @@
+#include "dualhex/plugin/mocap_pose.h"
 #include "dualhex/plugin/rigid_multirotor.h"
 
 #include <cmath>
@@ -174,15 +175,7 @@ void RigidMultirotor::control(const mjModel* m, mjData* d) const {
   control::RigidControllerState s = controller_state(d);
   if (controller_->step(d->time, meas, ref, s)) std::memcpy(d->userdata, &s, sizeof(s));
   for (int i = 0; i < n_; ++i) d->ctrl[ids_[i].actuator] = s.u[i];
-  if (mocap_reference_ >= 0) {
-    const int k = mocap_reference_;
-    const Eigen::Quaterniond q(control::rotation_from_euler_zyx(s.ref_euler_rad[0], s.ref_euler_rad[1], s.ref_euler_rad[2]));
-    for (int j = 0; j < 3; ++j) d->mocap_pos[3 * k + j] = ref.p_W[j];
-    d->mocap_quat[4 * k] = q.w();
-    d->mocap_quat[4 * k + 1] = q.x();
-    d->mocap_quat[4 * k + 2] = q.y();
-    d->mocap_quat[4 * k + 3] = q.z();
-  }
+  if (mocap_reference_ >= 0) set_mocap_pose(d, mocap_reference_, ref.p_W, s.ref_euler_rad);
 }
 
 }  // namespace dualhex::plugin

@@ -1,3 +1,4 @@
+#include "dualhex/plugin/mocap_pose.h"
 #include "dualhex/plugin/vehicle_plugin.h"
 
 #include <cstring>
@@ -167,15 +168,7 @@ void VehiclePlugin::control(const mjModel* m, mjData* d) const {
   if (controller_->step(d->time, meas, ref, s))
     std::memcpy(d->userdata + UserdataLayout::kControllerOffset, &s, sizeof(s));
   for (int i = 0; i < 6; ++i) d->ctrl[vehicle_.rotor_ids[i].actuator] = s.u[i];
-  if (vehicle_.mocap_reference >= 0) {
-    const int k = vehicle_.mocap_reference;
-    const Eigen::Quaterniond q(control::rotation_from_euler_zyx(s.ref_euler_rad[0], s.ref_euler_rad[1], s.ref_euler_rad[2]));
-    for (int j = 0; j < 3; ++j) d->mocap_pos[3 * k + j] = ref.p_W[j];
-    d->mocap_quat[4 * k] = q.w();
-    d->mocap_quat[4 * k + 1] = q.x();
-    d->mocap_quat[4 * k + 2] = q.y();
-    d->mocap_quat[4 * k + 3] = q.z();
-  }
+  if (vehicle_.mocap_reference >= 0) set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, s.ref_euler_rad);
 }
 
 }  // namespace dualhex::plugin
