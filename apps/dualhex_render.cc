@@ -41,6 +41,9 @@ using dualhex::runner::VehicleVariant;
 
 using dualhex::apps::kExitBadInput;
 constexpr int kExitOk = dualhex::apps::kExitPass, kExitRenderFailed = dualhex::apps::kExitFail;
+// Image size limits, enforced by --width/--height and shown by --help. 8192 works with
+// OSMesa (8192x16 and 16x8192 render); video also needs even sizes (yuv420p), PNG does not.
+constexpr int kMinSize = 16, kMaxSize = 8192;
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
@@ -111,10 +114,10 @@ int main(int argc, char** argv) {
                                       "Video file (H.264 MP4 via ffmpeg), or the PNG file with --still");
   CLI::Option* o_frames =
       app.add_option("--frames", frames_dir, "Write PNG stills DIR/frame_00000.png ... instead of a video");
-  app.add_option("--width", width, "Image width in pixels (even for video)")->capture_default_str()
-      ->check(CLI::Range(16, 8192));
-  app.add_option("--height", height, "Image height in pixels (even for video)")->capture_default_str()
-      ->check(CLI::Range(16, 8192));
+  app.add_option("--width", width, "Image width in pixels; must be even for video (yuv420p), may be odd for PNG")
+      ->capture_default_str()->check(CLI::Range(kMinSize, kMaxSize));
+  app.add_option("--height", height, "Image height in pixels; must be even for video (yuv420p), may be odd for PNG")
+      ->capture_default_str()->check(CLI::Range(kMinSize, kMaxSize));
   app.add_option("--fps", fps, "Frames per second of simulated time")->capture_default_str()
       ->check(CLI::Range(0.1, 1000.0));
   app.add_option("--preset", preset,
@@ -162,12 +165,10 @@ int main(int argc, char** argv) {
       return bad_input("ffmpeg not found in PATH (install it: apt-get install ffmpeg), or render PNG stills "
                        "with --frames DIR");
     if (width % 2 || height % 2)
-      return bad_input("--width and --height must be even for video (H.264 yuv420p); got " +
-                       std::to_string(width) + "x" + std::to_string(height));
+      return bad_input((width % 2 ? "--width " + std::to_string(width) : "--height " + std::to_string(height)) +
+                       ": must be even for video (H.264 yuv420p); odd sizes are only for PNG (--still, --frames)");
   }
-  if (mode != Mode::kFrames && !dualhex::render::can_create_file(output, &error)) return bad_input(error);
-  if (mode == Mode::kFrames && !dualhex::runner::prepare_output_dir(frames_dir, &error)) return bad_input(error);
-  if (!out_dir.empty() && !dualhex::runner::prepare_output_dir(out_dir, &error)) return bad_input(error);
+  if (mode != Mode::kFrames && !dualhex::render::can_create_file(output, &error)) return bad_input("-o " + error);
 
   Scenario sc;
   if (!dualhex::runner::load_scenario(scenario_path, &sc, &error)) return bad_input(error);
@@ -207,6 +208,10 @@ int main(int argc, char** argv) {
     mj_deleteModel(m);
     if (!ok) return bad_input(error);
   }
+  // These create the folders, so they come after every other check (nothing is made on exit 2).
+  if (mode == Mode::kFrames && !dualhex::runner::prepare_output_dir(frames_dir, &error))
+    return bad_input("--frames " + error);
+  if (!out_dir.empty() && !dualhex::runner::prepare_output_dir(out_dir, &error)) return bad_input("--out-dir " + error);
 
   TempDir tmp;
   if (out_dir.empty()) {

@@ -50,18 +50,28 @@ bool can_create_file(const std::string& path, std::string* error) {
   std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
+  if (!std::filesystem::exists(dir, ec)) {
     *error = path + ": folder " + dir.string() + " does not exist";
     return false;
   }
-  if (::access(dir.c_str(), W_OK) != 0) {
-    *error = path + ": folder " + dir.string() + " is not writable: " + std::strerror(errno);
+  if (!std::filesystem::is_directory(dir, ec)) {
+    *error = path + ": " + dir.string() + " is not a folder";
     return false;
   }
   if (std::filesystem::is_directory(path, ec)) {
-    *error = path + ": is a directory";
+    *error = path + ": is a folder";
     return false;
   }
+  // access(W_OK) is not enough: it says yes to root for folders where nothing can be created
+  // (/proc, a read-only mount). So a hidden probe file is created and removed at once.
+  std::string probe = (dir / ".dualhex-render.probe.XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    *error = path + ": cannot create a file in folder " + dir.string() + ": " + std::strerror(errno);
+    return false;
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
   return true;
 }
 

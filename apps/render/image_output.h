@@ -12,7 +12,8 @@ namespace dualhex::render {
 // missing ffmpeg is reported as bad input at once).
 std::string find_in_path(const std::string& name);
 
-// Whether a file could be created at path (its folder exists and is writable); *error says why not.
+// Whether a file could be created at path: its folder exists and a file can be created in it
+// (tried: a hidden probe file is created and removed); *error says why not.
 bool can_create_file(const std::string& path, std::string* error);
 
 // Encodes raw RGB frames with
