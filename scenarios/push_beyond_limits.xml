@@ -1,5 +1,5 @@
-<!-- A push the vehicle cannot reject: 10 N sideways for 1 s, against the about 2.9 N of
-     lateral force that 18 deg frame tilts give. Reported as a loss of control (position error
+<!-- A push the vehicle cannot reject: 10 N sideways for 1 s, against the about 2.7 N of
+     lateral force that 17 deg frame tilts give. Reported as a loss of control (position error
      beyond 1 m), not a crash of the program; the vehicle stays upright, level and flies back. -->
 <scenario name="push_beyond_limits" description="10 N sideways push for 1 s: loss of control reported">
   <simulation duration="18" timestep="0.001" trace_rate="100" settle_time="0"/>

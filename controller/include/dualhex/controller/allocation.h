@@ -15,7 +15,7 @@
 namespace dualhex::control {
 
 struct AllocationSettings {
-  double tilt_ref_limit_rad = 0.3141592653589793;  // 18 deg: 2 deg below the sleeves
+  double tilt_ref_limit_rad = 0.29670597283903605;  // 17 deg: 3 deg below the sleeves (see controller/README.md)
   double min_frame_thrust_fraction = 0.2;          // of f_z / 2, per frame
   int joint_correction_passes = 2;                 // fixed-point passes over the exact joint model
 };
