@@ -525,6 +525,63 @@ TEST(ScenarioParser, MissingOrUnreadableFile) {
   EXPECT_FALSE(load_scenario(missing, &s, nullptr));
 }
 
+TEST(ScenarioParser, TextEntryPointMatchesTheFile) {
+  // load_scenario_text (the fuzzer's entry) gives the same scenario and the same messages as
+  // load_scenario on the same bytes; every message is one line even when a value holds a newline.
+  const std::string path = SourcePath("scenarios/uwb_dropout.xml");
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  Scenario a, b;
+  std::string ea, eb;
+  ASSERT_TRUE(load_scenario(path, &a, &ea)) << ea;
+  ASSERT_TRUE(dualhex::runner::load_scenario_text(text.str(), path, &b, &eb)) << eb;
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.model_path, b.model_path);
+  EXPECT_EQ(a.sensors.uwb_dropouts.size(), b.sensors.uwb_dropouts.size());
+  for (const std::string& bad : {std::string(""), std::string("<scenario"), std::string("<x/>")}) {
+    TempDir dir;
+    const std::string file = dir.Write("bad.xml", bad);
+    ASSERT_FALSE(load_scenario(file, nullptr, &ea));
+    ASSERT_FALSE(dualhex::runner::load_scenario_text(bad, file, nullptr, &eb));
+    EXPECT_EQ(ea, eb);
+  }
+  const std::string multi = "<scenario name=\"a\"><reference><setpoint/></reference>"
+                            "<expect metric=\"x\" max=\"1\n2\"/></scenario>";
+  const std::string name = SourcePath("scenarios/in_memory.xml");
+  ASSERT_FALSE(dualhex::runner::load_scenario_text(multi, name, nullptr, &eb));
+  EXPECT_EQ(eb, name + ":1: expect/max: \"1\\n2\" is not a finite number; allowed: any finite number");
+}
+
+TEST(ScenarioParser, StuckSensors) {
+  const std::string name = SourcePath("scenarios/in_memory.xml");
+  auto with = [](const std::string& sensors) {
+    return "<scenario name=\"a\"><reference><setpoint/></reference><sensors mode=\"sensors\">" + sensors +
+           "</sensors></scenario>";
+  };
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(dualhex::runner::load_scenario_text(
+      with("<stuck sensor=\"uwb\" start=\"5\"/><stuck sensor=\"top_gyro\" start=\"0\"/>"), name, &s, &error))
+      << error;
+  ASSERT_EQ(s.sensors.stuck.size(), 2u);
+  EXPECT_EQ(s.sensors.stuck[0].sensor, dualhex::plugin::StuckSensor::kUwb);
+  EXPECT_EQ(s.sensors.stuck[0].start_s, 5.0);
+  EXPECT_EQ(s.sensors.stuck[1].sensor, dualhex::plugin::StuckSensor::kTopGyro);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"<stuck sensor=\"uwb\"/>", "stuck/start"},
+      {"<stuck start=\"1\"/>", "stuck/sensor"},
+      {"<stuck sensor=\"gps\" start=\"1\"/>", "stuck/sensor"},
+      {"<stuck sensor=\"uwb\" start=\"-1\"/>", "stuck/start"},
+      {"<stuck sensor=\"uwb\" start=\"1\" duration=\"2\"/>", "stuck/duration"},
+      {"<stuck sensor=\"uwb\" start=\"1\"/><stuck sensor=\"uwb\" start=\"2\"/>", "stuck/sensor"},
+  };
+  for (const auto& [xml, field] : bad) {
+    EXPECT_FALSE(dualhex::runner::load_scenario_text(with(xml), name, nullptr, &error)) << xml;
+    EXPECT_NE(error.find(name + ":1: " + field + ":"), std::string::npos) << xml << " -> " << error;
+  }
+}
+
 TEST(ScenarioParser, ModelErrorNamesTheResolvedPath) {
   TempDir dir;
   const Loaded l = LoadText(dir, "<scenario name=\"m\">\n" + std::string(kSetpoint) + "  <model file=\"gone/scene.xml\"/>\n</scenario>\n");

@@ -1,5 +1,6 @@
 // Sensor models and the sensors-mode plugin (plugin/sensors.h): the RNG, determinism of a copied
-// mjData, idempotence under extra mj_forward, readings against MuJoCo's own sensors, dropouts.
+// mjData, idempotence under extra mj_forward, readings against MuJoCo's own sensors, dropouts,
+// stuck sensors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -201,6 +202,71 @@ TEST(SensorsMode, DropoutStopsTheFixes) {
   EXPECT_LE(after - before, 1.0);  // the fix measured just before the window arrives 20 ms late
   f.steps(500);
   EXPECT_GT(f.p->sensor_state(f.d).uwb.delivered - after, 20.0);
+}
+
+TEST(SensorsMode, StuckUwbRepeatsItsLastFixOnSchedule) {
+  // Stuck from 0.5 s: the fixes keep coming at 50 Hz (the run and the filter go on) but every one
+  // repeats the last fix measured before 0.5 s, bit for bit; without the fault they differ.
+  plugin::SensorConfig c = sensors_on();
+  c.stuck.push_back({plugin::StuckSensor::kUwb, 0.5});
+  Flight f(c), healthy(sensors_on());
+  f.steps(495);
+  healthy.steps(495);
+  const plugin::UwbState frozen = f.p->sensor_state(f.d).uwb;
+  ASSERT_EQ(frozen.have_last, 1.0);
+  f.steps(1000);
+  healthy.steps(1000);
+  const plugin::UwbState after = f.p->sensor_state(f.d).uwb;
+  EXPECT_GT(after.delivered - frozen.delivered, 45.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(after.last_p[i], frozen.last_p[i]);
+    EXPECT_EQ(after.last_v[i], frozen.last_v[i]);
+    for (int j = 0; j < static_cast<int>(after.count); ++j) EXPECT_EQ(after.queue[j].p[i], frozen.last_p[i]);
+  }
+  EXPECT_NE(healthy.p->sensor_state(healthy.d).uwb.last_p[0], frozen.last_p[0]);
+  // Up to the fault the flight is the healthy one, and the random streams stay aligned after it.
+  EXPECT_EQ(f.p->sensor_state(f.d).rng.w[0], healthy.p->sensor_state(healthy.d).rng.w[0]);
+}
+
+TEST(SensorsMode, StuckGyroRepeatsItsLastReading) {
+  // The top frame's gyro stuck from 0.3 s: its reading freezes while it still samples at 1 kHz;
+  // the other gyros go on. A copied mjData continues bit for bit with the fault active.
+  plugin::SensorConfig c = sensors_on();
+  c.stuck.push_back({plugin::StuckSensor::kTopGyro, 0.3});
+  Flight f(c);
+  EXPECT_EQ(f.p->sensors().stuck_start(plugin::StuckSensor::kTopGyro), 0.3);
+  EXPECT_TRUE(std::isinf(f.p->sensors().stuck_start(plugin::StuckSensor::kFuselageGyro)));
+  f.steps(300);  // the last sample before the fault (t = 0.299 s)
+  const plugin::SensorState before = f.p->sensor_state(f.d);
+  f.steps(200);
+  const plugin::SensorState after = f.p->sensor_state(f.d);
+  EXPECT_EQ(after.imu[1].last_index - before.imu[1].last_index, 200.0);
+  bool others_moved = false;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(after.imu[1].gyro[i], before.imu[1].gyro[i]);
+    others_moved = others_moved || after.imu[0].gyro[i] != before.imu[0].gyro[i] ||
+                   after.imu[2].gyro[i] != before.imu[2].gyro[i] || after.imu[1].accel[i] != before.imu[1].accel[i];
+  }
+  EXPECT_TRUE(others_moved);
+  mjData* copy = mj_makeData(f.m);
+  mj_copyData(copy, f.m, f.d);
+  for (int i = 0; i < 300; ++i) {
+    mj_step(f.m, f.d);
+    mj_step(f.m, copy);
+  }
+  EXPECT_TRUE(same_state(f.m, f.d, copy));
+  mj_deleteData(copy);
+}
+
+TEST(SensorsMode, StuckFromTheStartRepeatsTheFirstReading) {
+  plugin::SensorConfig c = sensors_on();
+  c.stuck.push_back({plugin::StuckSensor::kFuselageAccel, 0.0});
+  Flight f(c);
+  f.steps(1);
+  const plugin::SensorState first = f.p->sensor_state(f.d);
+  f.steps(100);
+  const plugin::SensorState later = f.p->sensor_state(f.d);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(later.imu[0].accel[i], first.imu[0].accel[i]);
 }
 
 TEST(SensorsMode, IdealModeIsTheTruth) {

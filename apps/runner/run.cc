@@ -76,6 +76,8 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
   const long trace_every = std::max(1L, std::lround(1.0 / (sc.trace_rate_hz * sc.timestep_s)));
   FlightMonitor monitor(sc, v);
   std::vector<bool> fault_reported(sc.faults.size(), false);
+  const bool with_sensors = sc.sensors.mode == plugin::SensingMode::kSensors;
+  std::vector<bool> stuck_reported(with_sensors ? sc.sensors.stuck.size() : 0, false);
   const auto wall_start = std::chrono::steady_clock::now();
   long k = 0;
   for (;; ++k) {
@@ -97,6 +99,13 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
         monitor.add_event(sc.faults[f].t_start_s, "rotor_failure",
                           "rotor " + std::to_string(sc.faults[f].rotor) + " at " +
                               std::to_string(int(std::lround(sc.faults[f].thrust_scale * 100))) + " % thrust");
+      }
+    for (size_t f = 0; f < stuck_reported.size(); ++f)
+      if (!stuck_reported[f] && d->time + 1e-9 >= sc.sensors.stuck[f].start_s) {
+        stuck_reported[f] = true;
+        monitor.add_event(sc.sensors.stuck[f].start_s, "sensor_stuck",
+                          std::string(plugin::kStuckSensorNames[static_cast<int>(sc.sensors.stuck[f].sensor)]) +
+                              " frozen at its last reading");
       }
     if (observer) observer(*sim);
   }

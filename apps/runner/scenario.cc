@@ -452,7 +452,7 @@ void Parser::parse_fault(const tinyxml2::XMLElement* e, Scenario* s) const {
 
 void Parser::parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const {
   check_attributes(e, {"mode", "seed", "noise_bandwidth"});
-  check_children(e, {"uwb", "imu", "dropout", "estimator"});
+  check_children(e, {"uwb", "imu", "dropout", "stuck", "estimator"});
   plugin::SensorConfig& c = s->sensors;
   const int mode = choice(e, "mode", {"ideal", "sensors"});
   if (mode >= 0) c.mode = mode == 0 ? plugin::SensingMode::kIdeal : plugin::SensingMode::kSensors;
@@ -526,6 +526,26 @@ void Parser::parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const {
     number(d, "duration", kDuration, &w.duration_s);
     c.uwb_dropouts.push_back(w);
   }
+  std::map<int, int> stuck_seen;  // sensor -> line
+  const std::string stuck_names = "uwb, fuselage_gyro, top_gyro, bottom_gyro, fuselage_accel, top_accel, bottom_accel";
+  for (const tinyxml2::XMLElement* k = e->FirstChildElement("stuck"); k; k = k->NextSiblingElement("stuck")) {
+    check_attributes(k, {"sensor", "start"});
+    check_children(k, {});
+    require(k, "sensor", stuck_names);
+    const int which = choice(k, "sensor", {"fuselage_gyro", "top_gyro", "bottom_gyro", "fuselage_accel", "top_accel",
+                                           "bottom_accel", "uwb"});
+    if (stuck_seen.count(which) != 0)
+      fail(k, "stuck/sensor",
+           std::string(plugin::kStuckSensorNames[which]) + " is stuck already (line " +
+               std::to_string(stuck_seen[which]) + ")",
+           "each sensor at most once");
+    stuck_seen[which] = k->GetLineNum();
+    plugin::Stuck f;
+    f.sensor = static_cast<plugin::StuckSensor>(which);
+    require(k, "start", kTime.text());
+    number(k, "start", kTime, &f.start_s);
+    c.stuck.push_back(f);
+  }
   if (const tinyxml2::XMLElement* x = single(e, "estimator")) {
     check_attributes(x, {"attitude_kp", "attitude_ki", "frame_kp", "frame_ki", "kf_rate", "accel_noise", "bias_walk",
                          "delay_compensation", "fuse_velocity", "acceleration_reference"});
@@ -586,9 +606,39 @@ bool set_gain(control::ControllerSettings& s, const std::string& name, double va
   return true;
 }
 
+bool load_scenario_text(const std::string& text, const std::string& name, Scenario* out, std::string* error) {
+  std::string scratch;
+  if (error == nullptr) error = &scratch;
+  try {
+    tinyxml2::XMLDocument doc;
+    const tinyxml2::XMLError rc = doc.Parse(text.data(), text.size());
+    if (rc != tinyxml2::XML_SUCCESS) {
+      std::string msg = name;
+      if (doc.ErrorLineNum() > 0) msg += ":" + std::to_string(doc.ErrorLineNum());
+      msg += ": malformed XML: ";
+      msg += doc.ErrorStr() ? doc.ErrorStr() : doc.ErrorName();
+      *error = xml::one_line(msg);
+      return false;
+    }
+    Scenario s;
+    s.file = name;
+    Parser(name).parse(doc, &s);
+    if (out != nullptr) *out = std::move(s);
+    return true;
+  } catch (const xml::XmlError& e) {
+    *error = e.message;
+  } catch (const std::exception& e) {
+    *error = name + ": internal error while reading the scenario: " + e.what();
+  } catch (...) {
+    *error = name + ": internal error while reading the scenario";
+  }
+  return false;
+}
+
 bool load_scenario(const std::string& path, Scenario* out, std::string* error) {
   std::string scratch;
   if (error == nullptr) error = &scratch;
+  std::string text;
   try {
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
@@ -601,37 +651,23 @@ bool load_scenario(const std::string& path, Scenario* out, std::string* error) {
       *error = path + ": cannot read scenario file: " + std::strerror(errno);
       return false;
     }
-    tinyxml2::XMLDocument doc;
+    // The whole file, read to its end (also from a pipe).
+    char buf[65536];
     errno = 0;
-    const tinyxml2::XMLError rc = doc.LoadFile(fp);
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, fp)) > 0) text.append(buf, n);
+    const bool read_failed = std::ferror(fp) != 0;
     const int read_errno = errno;
     std::fclose(fp);
-    if (rc == tinyxml2::XML_ERROR_FILE_READ_ERROR || rc == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
-        rc == tinyxml2::XML_ERROR_FILE_NOT_FOUND) {
+    if (read_failed) {
       *error = path + ": cannot read scenario file: " + std::strerror(read_errno != 0 ? read_errno : EIO);
       return false;
     }
-    if (rc != tinyxml2::XML_SUCCESS) {
-      std::string msg = path;
-      if (doc.ErrorLineNum() > 0) msg += ":" + std::to_string(doc.ErrorLineNum());
-      msg += ": malformed XML: ";
-      msg += doc.ErrorStr() ? doc.ErrorStr() : doc.ErrorName();
-      *error = msg;
-      return false;
-    }
-    Scenario s;
-    s.file = path;
-    Parser(path).parse(doc, &s);
-    if (out != nullptr) *out = std::move(s);
-    return true;
-  } catch (const xml::XmlError& e) {
-    *error = e.message;
   } catch (const std::exception& e) {
     *error = path + ": internal error while reading the scenario: " + e.what();
-  } catch (...) {
-    *error = path + ": internal error while reading the scenario";
+    return false;
   }
-  return false;
+  return load_scenario_text(text, path, out, error);
 }
 
 }  // namespace dualhex::runner

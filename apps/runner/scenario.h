@@ -85,6 +85,11 @@ struct Scenario {
 // *error to "FILE:LINE: FIELD: what is wrong; allowed: RANGE".
 bool load_scenario(const std::string& path, Scenario* out, std::string* error);
 
+// The same for a scenario held in memory (load_scenario reads the file and calls this):
+// name stands for the file in messages, and relative model paths are resolved from its
+// directory. Same checks, same messages. Used by the fuzzer (tests/fuzz/).
+bool load_scenario_text(const std::string& text, const std::string& name, Scenario* out, std::string* error);
+
 // The names load_scenario accepts as controller gain overrides (e.g. "body.kp_position.x"),
 // each with its allowed range; used by --help and by the parser.
 struct GainField {

@@ -23,7 +23,9 @@ bool Range::contains(double v) const {
 
 std::string Range::text() const {
   std::string s;
-  if (std::isinf(max)) {
+  if (std::isinf(max) && std::isinf(min)) {
+    s = "any finite number";
+  } else if (std::isinf(max)) {
     s = (min_exclusive ? "> " : ">= ") + fmt(min);
   } else if (std::isinf(min)) {
     s = (max_exclusive ? "< " : "<= ") + fmt(max);
@@ -92,13 +94,32 @@ void load_document(const std::string& path, tinyxml2::XMLDocument* doc) {
   }
 }
 
+// Messages quote what the file says, which may hold line breaks (a newline inside an
+// attribute value, or &#10;): every message stays one line, control characters escaped.
+std::string one_line(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else out += ch;
+  }
+  return out;
+}
+
 void Reader::fail(const tinyxml2::XMLElement* e, const std::string& field, const std::string& problem,
                   const std::string& allowed) const {
   std::string msg = file_;
   if (e != nullptr && e->GetLineNum() > 0) msg += ":" + std::to_string(e->GetLineNum());
   msg += ": " + field + ": " + problem;
   if (!allowed.empty()) msg += "; allowed: " + allowed;
-  throw XmlError{msg};
+  throw XmlError{one_line(msg)};
 }
 
 std::string Reader::field(const tinyxml2::XMLElement* e, const char* attr) {

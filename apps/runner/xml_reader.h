@@ -41,6 +41,8 @@ std::string trim(const std::string& s);
 std::vector<std::string> split_ws(const std::string& s);
 bool parse_number(const std::string& text, double* v);  // decimal, fully consumed, finite
 std::string join(std::initializer_list<const char*> names);
+// s with line breaks and other control characters escaped (\n, \x01): messages stay one line.
+std::string one_line(const std::string& s);
 
 // Loads path into doc; throws XmlError for a missing/unreadable file or malformed XML.
 void load_document(const std::string& path, tinyxml2::XMLDocument* doc);

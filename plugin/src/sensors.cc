@@ -171,6 +171,13 @@ bool SensorSuite::uwb_in_dropout(double t) const {
   return false;
 }
 
+double SensorSuite::stuck_start(StuckSensor which) const {
+  double t = HUGE_VAL;
+  for (const Stuck& k : config_.stuck)
+    if (k.sensor == which) t = std::min(t, k.start_s);
+  return t;
+}
+
 double SensorSuite::noise_std(double density, double rate_hz) const {
   return density * std::sqrt(config_.noise_bandwidth_fraction * rate_hz);
 }
@@ -217,16 +224,20 @@ void SensorSuite::sample_imu(const mjModel* m, const mjData* d, int k, SensorSta
   mj_objectVelocity(m, d, mjOBJ_SITE, site_[k], rate_local, 1);
   const double sg = noise_std(p.gyro_noise_density, p.rate_hz);
   const double sa = noise_std(p.accel_noise_density, p.rate_hz);
+  // Stuck parts keep their last reading (the first one if they are stuck from the start).
+  const double t_n = n / p.rate_hz;
+  const bool gyro_stuck = !first && stuck_at(static_cast<StuckSensor>(k), t_n);
+  const bool accel_stuck = !first && stuck_at(static_cast<StuckSensor>(3 + k), t_n);
   for (int i = 0; i < 3; ++i) {
     st.gyro_drift[i] = gauss_markov(st.gyro_drift[i], p.gyro_bias_instability, p.gyro_bias_tau_s, dt, s.rng);
     st.accel_drift[i] = gauss_markov(st.accel_drift[i], p.accel_bias_instability, p.accel_bias_tau_s, dt, s.rng);
     const double w = rate_local[i] + st.gyro_bias[i] + st.gyro_drift[i] + sg * rng_normal(s.rng);
     const double a = f_local[i] + st.accel_bias[i] + st.accel_drift[i] + sa * rng_normal(s.rng);
-    st.gyro[i] = digitise(w, p.gyro_range, p.bits);
-    st.accel[i] = digitise(a, p.accel_range, p.bits);
+    if (!gyro_stuck) st.gyro[i] = digitise(w, p.gyro_range, p.bits);
+    if (!accel_stuck) st.accel[i] = digitise(a, p.accel_range, p.bits);
   }
   out->fresh = true;
-  out->t_s = n / p.rate_hz;
+  out->t_s = t_n;
   out->dt_s = dt;
   out->gyro_rad_s = control::Vec3(st.gyro[0], st.gyro[1], st.gyro[2]);
   out->accel_m_s2 = control::Vec3(st.accel[0], st.accel[1], st.accel[2]);
@@ -287,6 +298,18 @@ void SensorSuite::sample(const mjModel* m, const mjData* d, SensorState& s, cont
         q.p[i] = p[i] + us.bias[i] + u.position_std_m * rng_normal(s.rng);
         q.v[i] = v[i] + u.velocity_std_m_s * rng_normal(s.rng);
       }
+      // A stuck tag reports its last fix again (with this fix's time stamp).
+      if (us.have_last != 0.0 && stuck_at(StuckSensor::kUwb, t_n)) {
+        for (int i = 0; i < 3; ++i) {
+          q.p[i] = us.last_p[i];
+          q.v[i] = us.last_v[i];
+        }
+      }
+      for (int i = 0; i < 3; ++i) {
+        us.last_p[i] = q.p[i];
+        us.last_v[i] = q.v[i];
+      }
+      us.have_last = 1.0;
       us.count += 1.0;
     }
   }

@@ -66,6 +66,18 @@ struct Dropout {
   double duration_s = 0.0;
 };
 
+// A stuck sensor: from start_s on, every sample the sensor takes repeats its last reading before
+// start_s (a frozen output: the part keeps answering on schedule, with the old value). If it has
+// not sampled yet at start_s, its first reading is the one repeated. The white-noise and drift
+// draws are still made, so the other sensors' random streams do not change.
+enum class StuckSensor { kFuselageGyro, kTopGyro, kBottomGyro, kFuselageAccel, kTopAccel, kBottomAccel, kUwb };
+constexpr const char* kStuckSensorNames[7] = {"fuselage_gyro",  "top_gyro",     "bottom_gyro", "fuselage_accel",
+                                              "top_accel",      "bottom_accel", "uwb"};
+struct Stuck {
+  StuckSensor sensor = StuckSensor::kUwb;
+  double start_s = 0.0;
+};
+
 enum class SensingMode { kIdeal, kSensors };
 
 struct SensorConfig {
@@ -74,6 +86,7 @@ struct SensorConfig {
   ImuParams imu[3] = {bmi088_defaults(), mpu6050_defaults(), mpu6050_defaults()};  // fuselage, top, bottom
   UwbParams uwb;
   std::vector<Dropout> uwb_dropouts;
+  std::vector<Stuck> stuck;               // at most one per sensor (the parser checks)
   double noise_bandwidth_fraction = 0.5;  // white-noise bandwidth as a fraction of the rate (0.5: Nyquist)
 };
 
@@ -112,6 +125,9 @@ struct UwbState {
   double count = 0.0;            // samples waiting in the queue
   UwbSample queue[kUwbQueue];    // oldest first
   double delivered = 0.0, dropped = 0.0;
+  double have_last = 0.0;        // 1 once a fix has been measured (for a stuck UWB)
+  double last_p[3] = {0, 0, 0};  // the last fix measured: what a stuck UWB repeats
+  double last_v[3] = {0, 0, 0};
 };
 
 struct SensorState {
@@ -141,6 +157,9 @@ class SensorSuite {
               control::BootInput* boot, bool* booted) const;
 
   bool uwb_in_dropout(double t_s) const;
+  // When the sensor is stuck from (the earliest start given), or +inf if never.
+  double stuck_start(StuckSensor which) const;
+  bool stuck_at(StuckSensor which, double t_s) const { return t_s + 1e-9 >= stuck_start(which); }
 
  private:
   void sample_imu(const mjModel* m, const mjData* d, int k, SensorState& s, control::ImuSample* out) const;

@@ -1,0 +1,24 @@
+<!-- Hover on the estimate with the UWB tag stuck from t = 3 s (issue 6): it keeps delivering
+     fixes at 50 Hz, all equal to its last good fix. The position filter has no fault
+     detection and trusts them: its position and velocity estimates freeze at the fix (within
+     1 mm of it) and its accelerometer-bias states absorb whatever the vehicle really does, so
+     nothing holds the true position any more. Measured (seed 3, both vehicles): the vehicle
+     drifts off, accelerating, loses control at 6.1 s (1 m from the reference) and is 17 m away
+     and 7 m higher at the end, climbing at 6 m/s, while the estimate still says "at the
+     setpoint": est_position_max_m = 17 m. It stays upright (roll/pitch within 7 deg). The run
+     goes on to the end; the summary's events name the stuck sensor and the loss of control. -->
+<scenario name="stuck_uwb" description="Hover on the estimate, UWB stuck from 3 s: the estimate freezes, the vehicle flies off">
+  <model file="../models/scene.xml"/>
+  <simulation duration="12" timestep="0.001" trace_rate="100" settle_time="2"/>
+  <initial position="0 0 1.5"/>
+  <reference>
+    <setpoint position="0 0 1.5"/>
+  </reference>
+  <sensors mode="sensors" seed="3">
+    <stuck sensor="uwb" start="3"/>
+  </sensors>
+  <expect metric="lost_control" min="1"/>
+  <expect metric="est_position_max_m" min="5"/>
+  <expect metric="roll_pitch_max_deg" max="10"/>
+  <expect metric="max_frame_tilt_deg" max="20.5"/>
+</scenario>
