@@ -31,6 +31,7 @@
 #include "render/progress.h"
 #include "runner/atomic_file.h"
 #include "runner/run.h"
+#include "runner/temp_dir.h"
 #include "runner/scenario.h"
 
 namespace {
@@ -67,29 +68,6 @@ int bad_input(const std::string& msg) {
   std::cerr << "dualhex-render: error: " << msg << "\n";
   return kExitBadInput;
 }
-
-// run_scenario always writes trace.csv and summary.json; without --out-dir they go to a
-// private temporary folder, removed at exit.
-class TempDir {
- public:
-  bool make(std::string* error) {
-    std::string tmpl = (fs::temp_directory_path() / "dualhex-render.XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) {
-      *error = "cannot create a temporary folder in " + fs::temp_directory_path().string();
-      return false;
-    }
-    path_ = tmpl;
-    return true;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 bool ends_with_png(const std::string& p) {
   std::string ext = fs::path(p).extension().string();
@@ -213,9 +191,11 @@ int main(int argc, char** argv) {
     return bad_input("--frames " + error);
   if (!out_dir.empty() && !dualhex::runner::prepare_output_dir(out_dir, &error)) return bad_input("--out-dir " + error);
 
-  TempDir tmp;
+  // run_scenario always writes trace.csv and summary.json; without --out-dir they go to a
+  // private temporary folder, removed at exit.
+  dualhex::runner::TempDir tmp;
   if (out_dir.empty()) {
-    if (!tmp.make(&error)) return bad_input(error);
+    if (!tmp.make("render", &error)) return bad_input(error);
     out_dir = tmp.path();
   }
 

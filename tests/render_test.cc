@@ -166,7 +166,7 @@ class RenderTest : public ::testing::Test {
 // = floor(duration * fps), frame k at t = k/25); only the final file is left; decoded to
 // RGB, every frame is a picture and the last differs from the first.
 TEST_F(RenderTest, VideoIsH264WithFiftyChangingFrames) {
-  if (!have("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  if (!have("ffmpeg")) FAIL() << "ffmpeg not installed (scripts/setup.sh installs it)";
   ASSERT_TRUE(have("ffprobe")) << "ffmpeg is installed without ffprobe (Debian's ffmpeg package has both)";
   constexpr int kW = 320, kH = 240, kFrames = 50;
   const fs::path mp4 = dir_ / "flight.mp4";

@@ -37,6 +37,7 @@
 #include "render/flight_renderer.h"
 #include "render/gl_context.h"
 #include "render/image_output.h"
+#include "runner/temp_dir.h"
 #include "runner/batch.h"
 #include "runner/run.h"
 #include "runner/scenario.h"
@@ -62,21 +63,15 @@ double process_cpu_s() {
   return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
 }
 
-// A private temporary folder, removed with its contents.
-class TempDir {
- public:
-  explicit TempDir(const char* tag) {
-    std::string tmpl = (fs::temp_directory_path() / (std::string("dualhex-bench-") + tag + ".XXXXXX")).string();
-    if (::mkdtemp(tmpl.data())) path_ = tmpl;
+// A private temporary folder for a benchmark case; the case cannot run without one.
+struct BenchTempDir : dualhex::runner::TempDir {
+  explicit BenchTempDir(const char* tag) {
+    std::string error;
+    if (!make(std::string("bench-") + tag, &error)) {
+      std::fprintf(stderr, "dualhex-bench: %s\n", error.c_str());
+      std::exit(2);
+    }
   }
-  ~TempDir() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
 };
 
 Scenario paper_circle() {
@@ -342,7 +337,7 @@ BENCHMARK(BM_ControllerStep)->ArgName("all_loops")->Arg(0)->Arg(1);
 // metrics, summary.json) into a temporary folder.
 void BM_PaperCircle(benchmark::State& state) {
   const Scenario sc = paper_circle();
-  TempDir tmp("circle");
+  BenchTempDir tmp("circle");
   long runs = 0;
   bool pass = true;
   const double c0 = process_cpu_s();
@@ -403,7 +398,7 @@ void BM_LoadModel(benchmark::State& state) {
 BENCHMARK(BM_LoadModel)->Unit(benchmark::kMillisecond);
 
 void BM_Batch8(benchmark::State& state) {
-  TempDir tmp("batch");
+  BenchTempDir tmp("batch");
   dualhex::runner::BatchOptions o;
   o.inputs = {write_batch_inputs(tmp.path())};
   o.jobs = static_cast<int>(state.range(0));
@@ -453,7 +448,7 @@ void BM_Render(benchmark::State& state) {
     state.SkipWithError(error.c_str());
     return;
   }
-  TempDir tmp("render");
+  BenchTempDir tmp("render");
   dualhex::render::VideoEncoder encoder;
   if (encode) {
     const std::string ffmpeg = dualhex::render::find_in_path("ffmpeg");
