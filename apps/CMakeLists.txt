@@ -11,6 +11,7 @@ add_library(dualhex_runner STATIC
   runner/sweep.cc
   runner/batch.cc
   runner/flight_monitor.cc
+  runner/model_loader.cc
 )
 target_include_directories(dualhex_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dualhex_runner PUBLIC dualhex_plugin dualhex_controller tinyxml2::tinyxml2

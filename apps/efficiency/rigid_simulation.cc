@@ -1,11 +1,11 @@
 #include "rigid_simulation.h"
 
 #include <cmath>
-#include <mutex>
 
 #include <Eigen/Geometry>
 
 #include "dualhex/plugin/mujoco_errors.h"
+#include "runner/model_loader.h"
 
 namespace dualhex::efficiency {
 
@@ -14,20 +14,8 @@ std::unique_ptr<RigidSimulation> RigidSimulation::create(const runner::Scenario&
   plugin::install_error_handlers();
   std::unique_ptr<RigidSimulation> s(new RigidSimulation());
   s->sc_ = sc;
-  char buf[1000] = "";
-  try {
-    static std::mutex load_mutex;  // as runner::Simulation: the 2.2.2 compiler is not known to be thread-safe
-    std::lock_guard<std::mutex> lock(load_mutex);
-    s->m_ = mj_loadXML(model_path.c_str(), nullptr, buf, sizeof(buf));
-  } catch (const plugin::MujocoError& e) {
-    *error = model_path + ": " + e.what();
-    return nullptr;
-  }
-  if (!s->m_) {
-    *error = model_path + ": cannot load model: " + buf;
-    return nullptr;
-  }
-  s->m_->opt.timestep = sc.timestep_s;
+  s->m_ = runner::load_model(model_path, sc.timestep_s, error);
+  if (!s->m_) return nullptr;
   std::string why;
   s->plugin_ = plugin::RigidMultirotor::create(s->m_, &why);
   if (!s->plugin_) {

@@ -1,7 +1,7 @@
 #include "runner/simulation.h"
+#include "runner/model_loader.h"
 
 #include <cmath>
-#include <mutex>
 
 #include <Eigen/Geometry>
 
@@ -23,21 +23,8 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   std::unique_ptr<Simulation> s(new Simulation());
   s->sc_ = sc;
   s->variant_ = variant;
-  char buf[1000] = "";
-  try {
-    // MuJoCo 2.2.2's XML compiler is not documented as thread-safe: batches load one at a time.
-    static std::mutex load_mutex;
-    std::lock_guard<std::mutex> lock(load_mutex);
-    s->m_ = mj_loadXML(sc.model_path.c_str(), nullptr, buf, sizeof(buf));
-  } catch (const plugin::MujocoError& e) {
-    *error = sc.model_path + ": " + e.what();
-    return nullptr;
-  }
-  if (!s->m_) {
-    *error = sc.model_path + ": cannot load model: " + buf;
-    return nullptr;
-  }
-  s->m_->opt.timestep = sc.timestep_s;
+  s->m_ = load_model(sc.model_path, sc.timestep_s, error);
+  if (!s->m_) return nullptr;
   std::string why;
   s->plugin_ = plugin::VehiclePlugin::create(s->m_, &why);
   if (!s->plugin_) {
