@@ -22,7 +22,13 @@ endif()
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(mujoco REQUIRED)
+# MuJoCo from the project environment .venv/ (scripts/setup.sh), or -DMUJOCO_ROOT=DIR.
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cmake")
+find_package(MuJoCo 4 REQUIRED)
+# Every executable and the plugin library find libmujoco (and each other) by RPATH:
+# nothing needs LD_LIBRARY_PATH.
+set(CMAKE_BUILD_RPATH "${MuJoCo_LIBRARY_DIR}")
+set(CMAKE_INSTALL_RPATH "${MuJoCo_LIBRARY_DIR}")
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

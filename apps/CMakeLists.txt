@@ -12,6 +12,7 @@ add_library(dualhex_runner STATIC
   runner/batch.cc
   runner/flight_monitor.cc
   runner/model_loader.cc
+  runner/mujoco_errors.cc
 )
 target_include_directories(dualhex_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dualhex_runner PUBLIC dualhex_plugin dualhex_controller tinyxml2::tinyxml2

@@ -25,7 +25,7 @@
 #include "cli_exit.h"
 #include <mujoco/mujoco.h>
 
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 #include "render/flight_renderer.h"
 #include "render/image_output.h"
 #include "render/progress.h"
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
   }
 
   // The camera name is checked against the model before flying.
-  dualhex::plugin::install_error_handlers();
+  dualhex::runner::install_error_handlers();
   {
     char buf[1000] = "";
     mjModel* m = nullptr;

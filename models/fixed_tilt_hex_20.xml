@@ -2,26 +2,35 @@
   fixed_tilt_hex_20: fixed-tilt hexarotor, rotors canted alternately by +-20 deg about their arms (OTHex-style).
   Written by scripts/make_rigid_hex_models.py (edit that, not this). Issue 8's comparison
   vehicle: the dual-frame vehicle's mass, inertia and rotors on one rigid body; flown by
-  plugin/rigid_multirotor.h (dual-frame body controller + general allocation).
+  the engine plugin dualhex.rigid (plugin/rigid_multirotor.h: dual-frame body controller +
+  general allocation; load libdualhex_plugin first).
   Arm radius L = 0.14 m; rotor i at azimuth 60 (i-1) deg, spin +1 (CCW) for odd i, cant
   beta_i = spin_i * alpha about the arm (site quat = qz(azimuth) qx(beta)).
 -->
 <mujoco model="fixed_tilt_hex_20">
   <compiler angle="degree" inertiafromgeom="false" coordinate="local"/>
-  <size nuserdata="128"/>
   <custom>
-    <numeric name="dualhex_rotor_inertia" data="4e-6"/>
-    <numeric name="dualhex_gyroscopic" data="1"/>
     <!-- Documentation only (the plugin reads the geometry from the sites). -->
     <numeric name="rigidhex_cant_deg" data="20"/>
   </custom>
+  <!-- The rotors' constants as dualhex.xml's (plugin/README.md, the table of config keys). -->
+  <extension>
+    <plugin plugin="dualhex.rigid">
+      <instance name="rigidhex">
+        <config key="thrust_coefficient" value="3.846153846153846e-7"/>
+        <config key="omega_max" value="2600"/>
+        <config key="tau_up" value="0.020"/>
+        <config key="tau_down" value="0.030"/>
+        <config key="tau_esc" value="0.006"/>
+        <config key="rotor_inertia" value="4e-6"/>
+        <config key="gyroscopic" value="true"/>
+      </instance>
+    </plugin>
+  </extension>
   <default>
     <default class="rigidhex">
       <geom contype="0" conaffinity="0" group="1" density="0"/>
       <site group="4" size="0.004" rgba="1 0.2 0.2 1"/>
-      <general dyntype="user" gaintype="user" biastype="none"
-               ctrllimited="true" ctrlrange="0 1" actlimited="true" actrange="0 2600"
-               dynprm="0.020 0.030 0.006" gainprm="3.846153846153846e-7"/>
       <default class="rigidhex_frame"><geom rgba="0.15 0.15 0.15 1"/></default>
       <default class="rigidhex_motor"><geom type="cylinder" size="0.014 0.008" rgba="0.75 0.75 0.78 1"/></default>
       <default class="rigidhex_prop_ccw"><geom type="cylinder" size="0.0508 0.001" group="2" rgba="0.1 0.45 1 0.35"/></default>
@@ -75,11 +84,11 @@
   <!-- Same rotors as dualhex.xml: ctrl = ESC command, act = rotor speed (rad/s), force along
        the site z = C_L w^2, gear[5] = -spin kappa: the drag reaction about the rotor axis. -->
   <actuator>
-    <general name="rotor1" class="rigidhex" site="rotor1" gear="0 0 1 0 0 -0.016"/>
-    <general name="rotor2" class="rigidhex" site="rotor2" gear="0 0 1 0 0 0.016"/>
-    <general name="rotor3" class="rigidhex" site="rotor3" gear="0 0 1 0 0 -0.016"/>
-    <general name="rotor4" class="rigidhex" site="rotor4" gear="0 0 1 0 0 0.016"/>
-    <general name="rotor5" class="rigidhex" site="rotor5" gear="0 0 1 0 0 -0.016"/>
-    <general name="rotor6" class="rigidhex" site="rotor6" gear="0 0 1 0 0 0.016"/>
+    <plugin name="rotor1" instance="rigidhex" site="rotor1" gear="0 0 1 0 0 -0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor2" instance="rigidhex" site="rotor2" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor3" instance="rigidhex" site="rotor3" gear="0 0 1 0 0 -0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor4" instance="rigidhex" site="rotor4" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor5" instance="rigidhex" site="rotor5" gear="0 0 1 0 0 -0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor6" instance="rigidhex" site="rotor6" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
   </actuator>
 </mujoco>

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Install the Debian packages dualhex needs (only when some are missing), then
-# configure and build with CMake.
+# Install the Debian packages dualhex needs (only when some are missing), the project
+# environment .venv/ with the pinned Python packages (MuJoCo among them,
+# scripts/requirements.txt), then configure and build with CMake against that MuJoCo.
 #
 #   scripts/setup.sh [EXTRA CMAKE ARGS...]
 #
@@ -8,6 +9,8 @@
 #   BUILD_DIR   build directory (default build/; relative paths are relative to
 #               the repository root)
 #   BUILD_TYPE  CMAKE_BUILD_TYPE (default Release)
+#   MUJOCO_ROOT build against a MuJoCo release archive or source install in this
+#               folder instead of the one in .venv/ (passed to CMake as -DMUJOCO_ROOT)
 #
 # Examples:
 #   scripts/setup.sh
@@ -22,9 +25,6 @@ PACKAGES=(
   build-essential
   cmake
   pkg-config
-  libmujoco-dev
-  libmujoco-samples
-  libqhull-dev
   libeigen3-dev
   libtinyxml2-dev
   libgtest-dev
@@ -33,8 +33,7 @@ PACKAGES=(
   nlohmann-json3-dev
   libosmesa6-dev
   ffmpeg
-  python3-matplotlib
-  python3-numpy
+  python3-venv
   libbenchmark-dev
   libstb-dev
   time
@@ -73,13 +72,36 @@ else
     apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
+# --- project environment .venv/ ----------------------------------------------
+# Debian's python3 (3.11 on Debian 12; mujoco-core needs >= 3.11). The environment is
+# (re)installed when scripts/requirements.txt changed since the last install.
+venv="$ROOT/.venv"
+requirements="$ROOT/scripts/requirements.txt"
+stamp="$venv/.dualhex-requirements"
+if [[ ! -x "$venv/bin/python" ]]; then
+  dualhex_log setup "creating the project environment .venv/"
+  /usr/bin/python3 -m venv "$venv"
+fi
+if ! cmp -s "$requirements" "$stamp"; then
+  dualhex_log setup "installing scripts/requirements.txt into .venv/"
+  # An older mujoco in place would shadow mujoco-core's files (MuJoCo 4.0 changelog).
+  "$venv/bin/python" -m pip uninstall -q -y mujoco >/dev/null 2>&1 || true
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$requirements"
+  cp "$requirements" "$stamp"
+else
+  dualhex_log setup ".venv/ is up to date with scripts/requirements.txt"
+fi
+
 # --- configure and build -----------------------------------------------------
 build_dir="$(dualhex_abs_dir "${BUILD_DIR:-build}")"
 build_type="${BUILD_TYPE:-Release}"
 jobs="$(dualhex_nproc)"
 
 dualhex_log setup "configuring $(dualhex_pretty_dir "$build_dir") ($build_type${*:+, $*})"
-cmake -S "$ROOT" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" "$@"
+mujoco_args=()
+[[ -n "${MUJOCO_ROOT:-}" ]] && mujoco_args+=(-DMUJOCO_ROOT="$MUJOCO_ROOT")
+cmake -S "$ROOT" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DDUALHEX_PYTHON="$venv/bin/python" \
+  "${mujoco_args[@]}" "$@"
 
 dualhex_log setup "building in $(dualhex_pretty_dir "$build_dir") with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs"

@@ -5,7 +5,7 @@
 //
 // MuJoCo errors throw and warnings fail the test through test_util.h's handlers, which are
 // installed before main(). The tests deliberately do NOT call
-// plugin::install_error_handlers(): it would replace the failing warning handler with one
+// runner::install_error_handlers(): it would replace the failing warning handler with one
 // that only counts. Each test also checks d->warning (ExpectNoWarnings).
 #include <mujoco/mujoco.h>
 

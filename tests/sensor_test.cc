@@ -9,7 +9,7 @@
 #include <string>
 
 #include "dualhex/plugin/ideal_measurement.h"
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 #include "dualhex/plugin/sensors.h"
 #include "dualhex/plugin/vehicle_plugin.h"
 #include "test_util.h"
@@ -51,7 +51,7 @@ struct Flight {
   mjData* d = nullptr;
 
   explicit Flight(const plugin::SensorConfig& cfg, bool with_controller = true) {
-    plugin::install_error_handlers();
+    runner::install_error_handlers();
     char err[1000] = "";
     m = mj_loadXML(SourcePath("models/scene.xml").c_str(), nullptr, err, sizeof(err));
     if (!m) throw std::runtime_error(err);

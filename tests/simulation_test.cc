@@ -12,7 +12,7 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 #include "runner/run.h"
 
 namespace fs = std::filesystem;
@@ -118,11 +118,11 @@ TEST_F(SimulationTest, RotorFailureIsReportedWithTheImpact) {
 
 // mju_error with the project's handlers: a catchable exception with MuJoCo's message.
 TEST(MujocoErrors, ErrorThrowsInsteadOfWaitingOnStdin) {
-  dualhex::plugin::install_error_handlers();
+  dualhex::runner::install_error_handlers();
   try {
     mju_error("dualhex test error");
     FAIL() << "mju_error returned";
-  } catch (const dualhex::plugin::MujocoError& e) {
+  } catch (const dualhex::runner::MujocoError& e) {
     EXPECT_NE(std::string(e.what()).find("dualhex test error"), std::string::npos);
   }
 }

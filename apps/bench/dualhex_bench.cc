@@ -33,7 +33,7 @@
 #include "dualhex/controller/controller.h"
 #include "dualhex/controller/reference.h"
 #include "dualhex/plugin/ideal_measurement.h"
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 #include "render/flight_renderer.h"
 #include "render/gl_context.h"
 #include "render/image_output.h"
@@ -317,7 +317,7 @@ void BM_ControllerStep(benchmark::State& state) {
       dualhex::plugin::ideal_measurement(sim->model(), sim->data(), sim->plugin().vehicle());
   const dualhex::control::Controller& c = sim->controller();
   const dualhex::control::ReferenceSpec& spec = sim->scenario().reference;
-  dualhex::control::ControllerState s = sim->plugin().controller_state(sim->data());
+  dualhex::control::ControllerState s = sim->plugin().controller_state(sim->model(), sim->data());
   const double period = state.range(0) ? 0.010 : 0.001;
   const double t_start = std::ceil(sim->time() / 0.01) * 0.01 + 0.01;
   long i = 0;
@@ -558,7 +558,7 @@ BENCHMARK(BM_NaiveOffscreen)
 }  // namespace
 
 int main(int argc, char** argv) {
-  dualhex::plugin::install_error_handlers();
+  dualhex::runner::install_error_handlers();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();

@@ -4,22 +4,22 @@
 
 #include <Eigen/Geometry>
 
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 #include "runner/model_loader.h"
 
 namespace dualhex::efficiency {
 
 std::unique_ptr<RigidSimulation> RigidSimulation::create(const runner::Scenario& sc, const std::string& model_path,
                                                          std::string* error) {
-  plugin::install_error_handlers();
+  runner::install_error_handlers();
   std::unique_ptr<RigidSimulation> s(new RigidSimulation());
   s->sc_ = sc;
   s->m_ = runner::load_model(model_path, sc.timestep_s, error);
   if (!s->m_) return nullptr;
-  std::string why;
-  s->plugin_ = plugin::RigidMultirotor::create(s->m_, &why);
+  s->d_ = mj_makeData(s->m_);
+  s->plugin_ = s->d_ ? plugin::RigidMultirotor::of(s->m_, s->d_) : nullptr;
   if (!s->plugin_) {
-    *error = model_path + ": " + why;
+    *error = model_path + ": the model has no dualhex.rigid plugin instance (models/coplanar_hex.xml)";
     return nullptr;
   }
   control::RigidControllerSettings cs;
@@ -29,14 +29,11 @@ std::unique_ptr<RigidSimulation> RigidSimulation::create(const runner::Scenario&
   cs.allocation.thrust_min_N = sc.controller.mixer.thrust_min_N;
   s->controller_ = std::make_shared<control::RigidController>(s->plugin_->params(), cs);
   s->plugin_->set_controller(s->controller_, sc.reference);
-  s->registration_ = std::make_unique<plugin::CallbacksRegistration>(s->m_, s->plugin_.get());
-  s->d_ = mj_makeData(s->m_);
   s->set_initial_state();
   return s;
 }
 
 RigidSimulation::~RigidSimulation() {
-  registration_.reset();
   if (d_) mj_deleteData(d_);
   if (m_) mj_deleteModel(m_);
 }
@@ -45,7 +42,6 @@ long RigidSimulation::total_steps() const { return std::lround(sc_.duration_s / 
 
 void RigidSimulation::set_initial_state() {
   const plugin::RigidMultirotor& v = *plugin_;
-  v.init_data(d_);
   const Eigen::Quaterniond q(control::rotation_from_euler_zyx(sc_.initial_euler_rad.x(), sc_.initial_euler_rad.y(),
                                                               sc_.initial_euler_rad.z()));
   double* qpos = d_->qpos + v.root_qpos();
@@ -92,7 +88,7 @@ bool RigidSimulation::step() {
   }
   try {
     mj_step(m_, d_);
-  } catch (const plugin::MujocoError& e) {
+  } catch (const runner::MujocoError& e) {
     divergence_ = e.what();
     return false;
   }
@@ -113,7 +109,7 @@ std::array<double, 6> RigidSimulation::applied_thrust_N() const {
 control::Measurement RigidSimulation::measure() {
   try {
     mj_forward(m_, d_);
-  } catch (const plugin::MujocoError& e) {
+  } catch (const runner::MujocoError& e) {
     if (!divergence_) divergence_ = e.what();
   }
   return plugin_->measurement(m_, d_);

@@ -11,7 +11,6 @@
 
 #include <mujoco/mujoco.h>
 
-#include "dualhex/plugin/model_callbacks.h"
 #include "dualhex/plugin/rigid_multirotor.h"
 #include "runner/scenario.h"
 
@@ -45,8 +44,7 @@ class RigidSimulation {
   runner::Scenario sc_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
-  std::unique_ptr<plugin::RigidMultirotor> plugin_;
-  std::unique_ptr<plugin::CallbacksRegistration> registration_;
+  plugin::RigidMultirotor* plugin_ = nullptr;  // owned by d_ (its plugin_data)
   std::shared_ptr<const control::RigidController> controller_;
   std::optional<std::string> divergence_;
 };

@@ -277,7 +277,7 @@ FlightRenderer::Readout FlightRenderer::readout(const runner::Simulation& sim) c
   const mjModel* m = sim.model();
   const control::Measurement truth = plugin::ideal_measurement(m, scratch_, v);
   const control::ReferenceSample ref = control::evaluate_reference(sim.scenario().reference, scratch_->time);
-  const control::ControllerState cs = sim.plugin().controller_state(scratch_);
+  const control::ControllerState cs = sim.plugin().controller_state(sim.model(), scratch_);
   Readout r;
   r.t_s = scratch_->time;
   r.position_error_mm = (ref.p_W - truth.p_W).norm() * 1000.0;

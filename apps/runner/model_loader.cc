@@ -2,19 +2,19 @@
 
 #include <mutex>
 
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 
 namespace dualhex::runner {
 
 mjModel* load_model(const std::string& path, double timestep_s, std::string* error) {
-  plugin::install_error_handlers();
+  runner::install_error_handlers();
   static std::mutex load_mutex;
   char buf[1000] = "";
   mjModel* m = nullptr;
   try {
     std::lock_guard<std::mutex> lock(load_mutex);
     m = mj_loadXML(path.c_str(), nullptr, buf, sizeof(buf));
-  } catch (const plugin::MujocoError& e) {
+  } catch (const runner::MujocoError& e) {
     *error = path + ": " + e.what();
     return nullptr;
   }

@@ -6,7 +6,8 @@
 #include <Eigen/Geometry>
 
 #include "dualhex/plugin/ideal_measurement.h"
-#include "dualhex/plugin/mujoco_errors.h"
+#include "dualhex/plugin/imperfections.h"
+#include "runner/mujoco_errors.h"
 
 namespace dualhex::runner {
 namespace {
@@ -19,49 +20,51 @@ constexpr double kMaxDistance_m = 1e4;
 }  // namespace
 
 std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVariant variant, std::string* error) {
-  plugin::install_error_handlers();
+  runner::install_error_handlers();
   std::unique_ptr<Simulation> s(new Simulation());
   s->sc_ = sc;
   s->variant_ = variant;
   s->m_ = load_model(sc.model_path, sc.timestep_s, error);
   if (!s->m_) return nullptr;
   std::string why;
-  s->plugin_ = plugin::VehiclePlugin::create(s->m_, &why);
-  if (!s->plugin_) {
-    *error = sc.model_path + ": " + why;
+  // The controller gets the nominal vehicle, read from an mjData made before any imperfection
+  // is applied to the model.
+  mjData* nominal_data = mj_makeData(s->m_);
+  if (!nominal_data) {
+    *error = sc.model_path + ": mj_makeData failed";
     return nullptr;
   }
-  // The controller gets the nominal vehicle, read before any imperfection is applied.
-  const control::VehicleParams nominal = plugin::controller_params_from_model(s->m_, s->plugin_->vehicle());
-  if (variant != VehicleVariant::kNominal &&
-      !plugin::apply_imperfections(s->m_, &s->plugin_->mutable_vehicle(), sc.imperfections, &why)) {
+  const plugin::VehiclePlugin* probe = plugin::VehiclePlugin::of(s->m_, nominal_data);
+  if (!probe) {
+    mj_deleteData(nominal_data);
+    *error = sc.model_path + ": the model has no dualhex.vehicle plugin instance (models/dualhex.xml)";
+    return nullptr;
+  }
+  const plugin::VehicleModel vehicle = probe->vehicle();
+  const control::VehicleParams nominal = plugin::controller_params_from_model(s->m_, nominal_data, vehicle);
+  mj_deleteData(nominal_data);
+  const plugin::Imperfections none;
+  const plugin::Imperfections& imp = variant != VehicleVariant::kNominal ? sc.imperfections : none;
+  if (!plugin::apply_model_imperfections(s->m_, vehicle, imp, &why)) {
     *error = sc.file + ": " + why;
     return nullptr;
   }
+  s->d_ = mj_makeData(s->m_);
+  s->plugin_ = plugin::VehiclePlugin::of(s->m_, s->d_);
   s->controller_ = std::make_shared<control::Controller>(nominal, sc.controller);
-  s->plugin_->set_controller(s->controller_, sc.reference);
-  std::array<double, 6> fault_time, fault_scale;
-  fault_time.fill(1e300);
-  fault_scale.fill(1.0);
-  for (const RotorFault& f : sc.faults) {
-    fault_time[f.rotor - 1] = f.t_start_s;
-    fault_scale[f.rotor - 1] = f.thrust_scale;
-  }
-  s->plugin_->set_rotor_faults(fault_time, fault_scale);
+  s->plugin_->set_controller(s->controller_);
+  s->plugin_->set_reference(sc.reference);
   control::EstimatorSettings est = plugin::estimator_settings_for(sc.sensors, sc.estimator);
   est.gravity_m_s2 = nominal.gravity_m_s2;
-  if (!s->plugin_->set_sensors(sc.sensors, est, &why)) {
+  if (!s->plugin_->set_sensors(s->m_, sc.sensors, est, &why)) {
     *error = sc.model_path + ": " + why;
     return nullptr;
   }
-  s->registration_ = std::make_unique<plugin::Registration>(s->m_, s->plugin_.get());
-  s->d_ = mj_makeData(s->m_);
   s->set_initial_state();
   return s;
 }
 
 Simulation::~Simulation() {
-  registration_.reset();
   if (d_) mj_deleteData(d_);
   if (m_) mj_deleteModel(m_);
 }
@@ -70,7 +73,13 @@ long Simulation::total_steps() const { return std::lround(sc_.duration_s / sc_.t
 
 void Simulation::set_initial_state() {
   const plugin::VehicleModel& v = plugin_->vehicle();
-  plugin_->init_data(d_);
+  // Per-run settings in plugin_state: the variant's rotor imperfections and the faults.
+  plugin::RotorRunState& run = plugin_->rotor_run(m_, d_);
+  if (variant_ != VehicleVariant::kNominal) plugin::apply_rotor_imperfections(sc_.imperfections, &run);
+  for (const RotorFault& f : sc_.faults) {
+    run.fault_time_s[f.rotor - 1] = f.t_start_s;
+    run.fault_thrust_scale[f.rotor - 1] = f.thrust_scale;
+  }
   const Eigen::Quaterniond q(control::rotation_from_euler_zyx(sc_.initial_euler_rad.x(), sc_.initial_euler_rad.y(),
                                                               sc_.initial_euler_rad.z()));
   double* qpos = d_->qpos + v.root_qpos;
@@ -149,7 +158,7 @@ bool Simulation::step() {
   const double t0 = d_->time;
   try {
     mj_step(m_, d_);
-  } catch (const plugin::MujocoError& e) {
+  } catch (const runner::MujocoError& e) {
     divergence_ = Divergence{t0, e.what()};
     return false;
   }
@@ -159,12 +168,12 @@ bool Simulation::step() {
 Sample Simulation::sample() {
   try {
     mj_forward(m_, d_);
-  } catch (const plugin::MujocoError& e) {
+  } catch (const runner::MujocoError& e) {
     if (!divergence_) divergence_ = Divergence{d_->time, e.what()};
   }
   const plugin::VehicleModel& v = plugin_->vehicle();
   const control::Measurement truth = plugin::ideal_measurement(m_, d_, v);
-  const control::ControllerState cs = plugin_->controller_state(d_);
+  const control::ControllerState cs = plugin_->controller_state(m_, d_);
   const control::ReferenceSample ref = control::evaluate_reference(sc_.reference, d_->time);
   Sample s;
   s.t_s = d_->time;
@@ -184,16 +193,16 @@ Sample Simulation::sample() {
     const int a = v.rotor_ids[i].actuator;
     s.omega_rad_s[i] = d_->act[v.rotor_ids[i].act_adr];
     s.thrust_N[i] = d_->actuator_force[a];
-    s.u[i] = d_->ctrl[a];
+    s.u[i] = cs.u[i];
     s.thrust_sum_N += s.thrust_N[i];
   }
   const control::Measurement est = plugin_->estimate(m_, d_);
   s.est_p_W = est.p_W;
   s.est_v_W = est.v_W;
   s.est_euler_rad = control::euler_zyx_from_rotation(est.R_WB);
-  if (plugin_->sensors_enabled() && plugin_->estimator_state(d_).initialized != 0.0) {
+  if (plugin_->sensors_enabled() && plugin_->estimator_state(m_, d_).initialized != 0.0) {
     double q[4];
-    plugin_->estimator().tilts(plugin_->estimator_state(d_), q);
+    plugin_->estimator().tilts(plugin_->estimator_state(m_, d_), q);
     for (int k = 0; k < 4; ++k) s.est_tilt_rad[k] = q[k];
     s.uwb_dropout = plugin_->sensors().uwb_in_dropout(d_->time);
   } else {

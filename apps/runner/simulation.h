@@ -75,8 +75,7 @@ class Simulation {
   VehicleVariant variant_ = VehicleVariant::kNominal;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
-  std::unique_ptr<plugin::VehiclePlugin> plugin_;
-  std::unique_ptr<plugin::Registration> registration_;
+  plugin::VehiclePlugin* plugin_ = nullptr;  // owned by d_ (its plugin_data)
   std::shared_ptr<const control::Controller> controller_;
   std::optional<Divergence> divergence_;
 };

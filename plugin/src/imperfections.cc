@@ -14,7 +14,7 @@ Imperfections imperfect_vehicle() {
   return imp;
 }
 
-bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, std::string* error) {
+bool check_imperfections(const Imperfections& imp, std::string* error) {
   for (int i = 0; i < 6; ++i) {
     const double scales[3] = {imp.C_L_scale[i], imp.C_T_scale[i], imp.motor_tau_scale[i]};
     const char* names[3] = {"C_L_scale", "C_T_scale", "motor_tau_scale"};
@@ -39,7 +39,12 @@ bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, 
       return false;
     }
   }
-  const int b = v->fuselage_body;
+  return true;
+}
+
+bool apply_model_imperfections(mjModel* m, const VehicleModel& v, const Imperfections& imp, std::string* error) {
+  if (!check_imperfections(imp, error)) return false;
+  const int b = v.fuselage_body;
   for (int k = 0; k < 3; ++k) m->body_ipos[3 * b + k] += imp.fuselage_com_offset_m[k];
   for (int body = 1; body < m->nbody; ++body) {
     if (m->body_rootid[body] != b) continue;
@@ -47,11 +52,8 @@ bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, 
     for (int k = 0; k < 3; ++k) m->body_inertia[3 * body + k] *= imp.mass_scale * imp.inertia_scale;
   }
   for (int i = 0; i < 6; ++i) {
-    const int a = v->rotor_ids[i].actuator;
-    m->actuator_gainprm[mjNGAIN * a] *= imp.C_L_scale[i];
+    const int a = v.rotor_ids[i].actuator;
     m->actuator_gear[6 * a + 5] *= imp.C_T_scale[i] / imp.C_L_scale[i];
-    for (int k = 0; k < 3; ++k) m->actuator_dynprm[mjNDYN * a + k] *= imp.motor_tau_scale[i];
-    v->rotors[i] = rotor_params_from_model(m, v->rotor_ids[i]);
   }
   // Masses and centres of mass feed derived constants (body_subtreemass, which mj_comPos
   // divides by, and the constraint solver's inverse weights): recompute them.
@@ -59,6 +61,13 @@ bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, 
   mj_setConst(m, d);
   mj_deleteData(d);
   return true;
+}
+
+void apply_rotor_imperfections(const Imperfections& imp, RotorRunState* run) {
+  for (int i = 0; i < 6; ++i) {
+    run->thrust_scale[i] = imp.C_L_scale[i];
+    run->motor_tau_scale[i] = imp.motor_tau_scale[i];
+  }
 }
 
 }  // namespace dualhex::plugin

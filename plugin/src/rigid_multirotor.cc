@@ -1,10 +1,13 @@
-#include "dualhex/plugin/mocap_pose.h"
 #include "dualhex/plugin/rigid_multirotor.h"
 
 #include <cmath>
 #include <cstring>
 
 #include <Eigen/Geometry>
+
+#include "dualhex/plugin/engine_plugin.h"
+#include "dualhex/plugin/mocap_pose.h"
+#include "dualhex/plugin/thrust_arrows.h"
 
 namespace dualhex::plugin {
 namespace {
@@ -13,69 +16,34 @@ using control::Vec3;
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 Mat3 quat_to_mat(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix(); }
-
-bool fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
-
-bool numeric(const mjModel* m, const char* name, double lo, double hi, double* out, std::string* error) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
-  if (id < 0) return true;
-  if (m->numeric_size[id] < 1) return fail(error, std::string("custom numeric '") + name + "': no data");
-  const double v = m->numeric_data[m->numeric_adr[id]];
-  if (!(v >= lo && v <= hi))
-    return fail(error, std::string("custom numeric '") + name + "': data " + std::to_string(v) + " out of range; allowed: [" +
-                           std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  *out = v;
-  return true;
-}
+constexpr int kControllerOffset = kRotorRunStateDoubles;
 }  // namespace
 
-std::unique_ptr<RigidMultirotor> RigidMultirotor::create(const mjModel* m, std::string* error) {
+std::unique_ptr<RigidMultirotor> RigidMultirotor::create(const mjModel* m, mjData*, int instance, std::string* error) {
   std::unique_ptr<RigidMultirotor> p(new RigidMultirotor());
-  for (int& a : p->rotor_of_actuator_) a = -1;
+  p->instance_ = instance;
+  ConfigReader config(m, instance, kRigidPluginName);
+  RotorConfig rotor_config;
+  if (!read_rotor_config(config, &rotor_config)) {
+    *error = config.error();
+    return nullptr;
+  }
+  auto fail = [&](const std::string& what) {
+    *error = config.where() + ": " + what;
+    return nullptr;
+  };
   p->body_ = mj_name2id(m, mjOBJ_BODY, "airframe");
-  if (p->body_ < 0) return fail(error, "body 'airframe' not found: the rigid multirotor needs it"), nullptr;
+  if (p->body_ < 0) return fail("body 'airframe' not found: the rigid multirotor needs it");
   const int j = m->body_jntadr[p->body_];
   if (m->body_jntnum[p->body_] != 1 || m->jnt_type[j] != mjJNT_FREE)
-    return fail(error, "body 'airframe' must have exactly one joint, a freejoint"), nullptr;
+    return fail("body 'airframe' must have exactly one joint, a freejoint");
   p->root_qpos_ = m->jnt_qposadr[j];
   p->root_dof_ = m->jnt_dofadr[j];
-  if (m->nu > kMaxActuators) return fail(error, "too many actuators; allowed: <= 64"), nullptr;
-  for (int i = 0; i < control::kMaxRotors; ++i) {
-    const std::string name = "rotor" + std::to_string(i + 1);
-    const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
-    if (a < 0) break;
-    if (m->actuator_trntype[a] != mjTRN_SITE || m->actuator_dyntype[a] != mjDYN_USER || m->actuator_gaintype[a] != mjGAIN_USER)
-      return fail(error, "actuator '" + name + "': needs site transmission, dyntype=\"user\", gaintype=\"user\""), nullptr;
-    const int site = m->actuator_trnid[2 * a];
-    if (m->site_bodyid[site] != p->body_) return fail(error, "actuator '" + name + "': its site must be on body 'airframe'"), nullptr;
-    // MuJoCo 2.2.2: the actuators with activation are the last na, in order.
-    const int act_adr = a - (m->nu - m->na);
-    if (act_adr < 0 || act_adr >= m->na) return fail(error, "actuator '" + name + "': needs one activation (the rotor speed)"), nullptr;
-    RotorIds ids;
-    ids.actuator = a;
-    ids.site = site;
-    ids.act_adr = act_adr;
-    p->ids_[i] = ids;
-    p->rotors_[i] = rotor_params_from_model(m, ids);
-    const RotorParams& r = p->rotors_[i];
-    if (!(r.C_L > 0.0) || !(r.omega_max_rad_s > 0.0) || !(r.tau_up_s > 0.0) || !(r.tau_down_s > 0.0) || r.tau_closed_loop_s < 0.0)
-      return fail(error, "actuator '" + name + "': gainprm[0] (C_L), actrange max, dynprm[0..1] must be > 0, dynprm[2] >= 0"),
-             nullptr;
-    p->rotor_of_actuator_[a] = i;
-    p->n_ = i + 1;
-  }
-  if (p->n_ == 0) return fail(error, "no actuator 'rotor1': the rigid multirotor needs rotor1..rotorN (N <= 6)"), nullptr;
-  if (m->nuserdata < control::kRigidControllerStateDoubles)
-    return fail(error, "size nuserdata = " + std::to_string(m->nuserdata) + " is too small; allowed: >= " +
-                           std::to_string(control::kRigidControllerStateDoubles)),
-           nullptr;
-  double gyro = 1.0;
-  if (!numeric(m, "dualhex_rotor_inertia", 0.0, 1e-3, &p->rotor_inertia_kgm2_, error)) return nullptr;
-  if (!numeric(m, "dualhex_gyroscopic", 0.0, 1.0, &gyro, error)) return nullptr;
-  p->gyroscopic_ = gyro == 1.0;
+  std::string why;
+  if (!p->rotors_.bind(m, instance, rotor_config, 0, &why)) return fail(why);
+  for (int i = 0; i < p->rotors_.count(); ++i)
+    if (p->rotors_.ids(i).body != p->body_)
+      return fail("actuator 'rotor" + std::to_string(i + 1) + "': its site must be on body 'airframe'");
   const int ref = mj_name2id(m, mjOBJ_BODY, "reference");
   p->mocap_reference_ = ref >= 0 ? m->body_mocapid[ref] : -1;
 
@@ -89,22 +57,27 @@ std::unique_ptr<RigidMultirotor> RigidMultirotor::create(const mjModel* m, std::
   const Vec3 I(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
   cp.J_B = R_I * I.asDiagonal() * R_I.transpose();
   cp.gravity_m_s2 = -m->opt.gravity[2];
-  cp.rotor_count = p->n_;
+  cp.rotor_count = p->rotors_.count();
   double cl = 0.0, wmax = 1e30;
-  for (int i = 0; i < p->n_; ++i) {
-    const int s = p->ids_[i].site;
+  for (int i = 0; i < cp.rotor_count; ++i) {
+    const int s = p->rotors_.ids(i).site;
+    const RotorParams& r = p->rotors_.nominal(i);
     control::RotorGeometry& g = cp.rotors[i];
     g.p_B = Vec3(m->site_pos[3 * s], m->site_pos[3 * s + 1], m->site_pos[3 * s + 2]) - c_B;
     g.axis_B = quat_to_mat(m->site_quat + 4 * s).col(2);
-    g.spin = p->rotors_[i].spin;
-    g.kappa_m = p->rotors_[i].kappa_m;
-    cl += p->rotors_[i].C_L / p->n_;
-    wmax = std::fmin(wmax, p->rotors_[i].omega_max_rad_s);
+    g.spin = r.spin;
+    g.kappa_m = r.kappa_m;
+    cl += r.C_L / cp.rotor_count;
+    wmax = std::fmin(wmax, r.omega_max_rad_s);
   }
   cp.C_L = cl;
   cp.omega_max_rad_s = wmax;
+  p->controller_ = std::make_shared<control::RigidController>(cp, control::RigidControllerSettings{});
   return p;
 }
+
+RigidMultirotor* RigidMultirotor::of(const mjModel* m, mjData* d) { return plugin_object<RigidMultirotor>(m, d, kRigidPluginName); }
+const RigidMultirotor* RigidMultirotor::of(const mjModel* m, const mjData* d) { return of(m, const_cast<mjData*>(d)); }
 
 void RigidMultirotor::set_controller(std::shared_ptr<const control::RigidController> controller,
                                      control::ReferenceSpec reference) {
@@ -112,14 +85,16 @@ void RigidMultirotor::set_controller(std::shared_ptr<const control::RigidControl
   reference_ = std::move(reference);
 }
 
-void RigidMultirotor::init_data(mjData* d) const {
-  const control::RigidControllerState s;
-  std::memcpy(d->userdata, &s, sizeof(s));
+void RigidMultirotor::reset_state(mjtNum* s) {
+  const RotorRunState run = default_rotor_run_state();
+  std::memcpy(s, &run, sizeof(run));
+  const control::RigidControllerState c;
+  std::memcpy(s + kControllerOffset, &c, sizeof(c));
 }
 
-control::RigidControllerState RigidMultirotor::controller_state(const mjData* d) const {
+control::RigidControllerState RigidMultirotor::controller_state(const mjModel* m, const mjData* d) const {
   control::RigidControllerState s;
-  std::memcpy(&s, d->userdata, sizeof(s));
+  std::memcpy(&s, state(m, d) + kControllerOffset, sizeof(s));
   return s;
 }
 
@@ -136,46 +111,38 @@ control::Measurement RigidMultirotor::measurement(const mjModel*, const mjData* 
   return meas;
 }
 
-mjtNum RigidMultirotor::act_dyn(const mjModel*, const mjData* d, int actuator) const {
-  const int i = rotor_of_actuator(actuator);
-  if (i < 0) return 0.0;
-  return rotor_acceleration(rotors_[i], d->act[ids_[i].act_adr], d->ctrl[actuator]);
+void RigidMultirotor::commands(const mjModel* m, const mjData* d, double* u) const {
+  if (!controller_) return rotors_.commands_from_ctrl(d, u);
+  const mjtNum* s = state(m, d) + kControllerOffset + offsetof(control::RigidControllerState, u) / sizeof(double);
+  for (int i = 0; i < rotors_.count(); ++i) u[i] = s[i];
 }
 
-mjtNum RigidMultirotor::act_gain(const mjModel*, const mjData* d, int actuator) const {
-  const int i = rotor_of_actuator(actuator);
-  if (i < 0) return 0.0;
-  return rotors_[i].C_L * d->act[ids_[i].act_adr];  // force = gain * act = C_L w^2
-}
-
-void RigidMultirotor::passive(const mjModel* m, mjData* d) const {
-  control(m, d);  // first, as VehiclePlugin: the spin-up reaction needs this instant's command
-  if (!gyroscopic_ || rotor_inertia_kgm2_ == 0.0) return;
-  // Each rotor carries h_i = s_i I_r w_i a_i; the body turning it (w x h) and the motor
-  // spinning it up (s_i I_r dw_i/dt a_i) take torques whose reactions act on the airframe.
-  const int b = body_;
-  const Vec3 w_W(d->cvel[6 * b], d->cvel[6 * b + 1], d->cvel[6 * b + 2]);
-  const Mat3 R = Eigen::Map<const RowMat3>(d->xmat + 9 * b);
-  Vec3 torque_W = Vec3::Zero();
-  for (int i = 0; i < n_; ++i) {
-    const Vec3 a_W = R * params_.rotors[i].axis_B;
-    const double w = d->act[ids_[i].act_adr];
-    const double dw = rotor_acceleration(rotors_[i], w, d->ctrl[ids_[i].actuator]);
-    torque_W += -w_W.cross(rotors_[i].spin * rotor_inertia_kgm2_ * w * a_W) - rotors_[i].spin * rotor_inertia_kgm2_ * dw * a_W;
-  }
-  mjtNum force[3] = {0, 0, 0};
-  mjtNum torque[3] = {torque_W.x(), torque_W.y(), torque_W.z()};
-  mj_applyFT(m, d, force, torque, d->xipos + 3 * b, b, d->qfrc_passive);
-}
-
-void RigidMultirotor::control(const mjModel* m, mjData* d) const {
+void RigidMultirotor::run_controller(const mjModel* m, mjData* d) const {
   if (!controller_) return;
   const control::Measurement meas = measurement(m, d);
   const control::ReferenceSample ref = control::evaluate_reference(reference_, d->time);
-  control::RigidControllerState s = controller_state(d);
-  if (controller_->step(d->time, meas, ref, s)) std::memcpy(d->userdata, &s, sizeof(s));
-  for (int i = 0; i < n_; ++i) d->ctrl[ids_[i].actuator] = s.u[i];
+  control::RigidControllerState s = controller_state(m, d);
+  if (controller_->step(d->time, meas, ref, s)) std::memcpy(state(m, d) + kControllerOffset, &s, sizeof(s));
   if (mocap_reference_ >= 0) set_mocap_pose(d, mocap_reference_, ref.p_W, s.ref_euler_rad);
+}
+
+void RigidMultirotor::compute_passive(const mjModel* m, mjData* d) const {
+  run_controller(m, d);  // first, as VehiclePlugin: the spin-up reaction needs this instant's command
+  double u[kMaxRotors];
+  commands(m, d, u);
+  rotors_.apply_reactions(m, d, u, rotor_run(m, d));
+}
+
+void RigidMultirotor::act_dot(const mjModel* m, mjData* d) const {
+  double u[kMaxRotors];
+  commands(m, d, u);
+  rotors_.act_dot(d, u, rotor_run(m, d));
+}
+
+void RigidMultirotor::compute_actuator(const mjModel* m, mjData* d) const { rotors_.thrust(d, rotor_run(m, d)); }
+void RigidMultirotor::advance(const mjModel*, mjData* d) const { rotors_.clamp_speeds(d); }
+void RigidMultirotor::visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const {
+  add_thrust_arrows(m, d, rotors_, opt, scn);
 }
 
 }  // namespace dualhex::plugin

@@ -70,79 +70,9 @@ bool read_frame(const mjModel* m, Checker& c, const std::string& prefix, int fus
   return true;
 }
 
-bool read_rotor(const mjModel* m, Checker& c, int index, const VehicleModel& v, RotorIds& r) {
-  const std::string name = "rotor" + std::to_string(index + 1);
-  const std::string where = "actuator '" + name + "'";
-  r.actuator = find(m, mjOBJ_ACTUATOR, name);
-  if (r.actuator < 0) return c.fail(where + " not found: the plugin needs actuators rotor1..rotor6");
-  r.site = find(m, mjOBJ_SITE, name);
-  if (r.site < 0) return c.fail("site '" + name + "' not found: the plugin needs rotor sites rotor1..rotor6");
-  const int a = r.actuator;
-  if (m->actuator_trntype[a] != mjTRN_SITE || m->actuator_trnid[2 * a] != r.site)
-    return c.fail(where + ": site must be \"" + name + "\"");
-  const int frame_body = v.frame(VehicleModel::frame_of_rotor(index)).body;
-  if (m->site_bodyid[r.site] != frame_body)
-    return c.fail("site '" + name + "' must be in body '" + std::string(index < 3 ? "top_frame" : "bottom_frame") + "'");
-  if (m->actuator_dyntype[a] != mjDYN_USER) return c.fail(where + ": dyntype must be \"user\" (rotor speed as activation)");
-  if (m->actuator_gaintype[a] != mjGAIN_USER) return c.fail(where + ": gaintype must be \"user\" (thrust C_L w^2)");
-  if (m->actuator_biastype[a] != mjBIAS_NONE) return c.fail(where + ": biastype must be \"none\"");
-  // MuJoCo 2.2.2 keeps the activations of stateful actuators, which come last, in order.
-  r.act_adr = a - (m->nu - m->na);
-  if (r.act_adr < 0 || r.act_adr >= m->na) return c.fail(where + ": needs one activation (the rotor speed)");
-  const double* dyn = m->actuator_dynprm + mjNDYN * a;
-  const double* gear = m->actuator_gear + 6 * a;
-  if (!c.require(dyn[0] > 0.0 && dyn[0] <= 1.0, where, "dynprm[0] (spin-up time constant, s)", dyn[0], "(0, 1]")) return false;
-  if (!c.require(dyn[1] > 0.0 && dyn[1] <= 1.0, where, "dynprm[1] (spin-down time constant, s)", dyn[1], "(0, 1]")) return false;
-  if (!c.require(dyn[2] >= 0.0 && dyn[2] <= 1.0, where, "dynprm[2] (closed-loop ESC time constant, s; 0 = open loop)", dyn[2], "[0, 1]")) return false;
-  const double C_L = m->actuator_gainprm[mjNGAIN * a];
-  if (!c.require(C_L > 0.0 && C_L <= 1e-3, where, "gainprm[0] (C_L, N s^2)", C_L, "(0, 1e-3]")) return false;
-  if (std::fabs(gear[0]) + std::fabs(gear[1]) + std::fabs(gear[3]) + std::fabs(gear[4]) != 0.0 || gear[2] != 1.0)
-    return c.fail(where + ": gear must be \"0 0 1 0 0 kappa\" (thrust along the rotor site's z axis)");
-  const double want_sign = index < 3 ? -1.0 : 1.0;  // top CCW: reaction -C_T w^2; bottom CW: +C_T w^2
-  if (!c.require(gear[5] * want_sign > 0.0 && std::fabs(gear[5]) <= 1.0, where, "gear[5] (signed kappa = C_T/C_L, m)",
-                 gear[5], index < 3 ? "[-1, 0) for top rotors (counter-clockwise)" : "(0, 1] for bottom rotors (clockwise)"))
-    return false;
-  if (!m->actuator_actlimited[a] || m->actuator_actrange[2 * a] != 0.0)
-    return c.fail(where + ": actlimited must be \"true\" with actrange=\"0 w_max\" (rotor speed, rad/s)");
-  const double w_max = m->actuator_actrange[2 * a + 1];
-  if (!c.require(w_max > 0.0 && w_max <= 1e5, where, "actrange[1] (w_max, rad/s)", w_max, "(0, 1e5]")) return false;
-  if (!m->actuator_ctrllimited[a] || m->actuator_ctrlrange[2 * a] != 0.0 || m->actuator_ctrlrange[2 * a + 1] != 1.0)
-    return c.fail(where + ": ctrllimited must be \"true\" with ctrlrange=\"0 1\" (normalised ESC command)");
-  return true;
-}
-
-bool read_numeric(const mjModel* m, Checker& c, const char* name, double lo, double hi, const std::string& unit,
-                  double* value) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
-  if (id < 0) return true;  // optional: keep the default
-  if (m->numeric_size[id] != 1)
-    return c.fail(std::string("custom numeric '") + name + "': size must be 1, got " + std::to_string(m->numeric_size[id]));
-  const double x = m->numeric_data[m->numeric_adr[id]];
-  if (!c.require(std::isfinite(x) && x >= lo && x <= hi, std::string("custom numeric '") + name + "'", "data (" + unit + ")",
-                 x, "[" + fmt(lo) + ", " + fmt(hi) + "]"))
-    return false;
-  *value = x;
-  return true;
-}
-
 }  // namespace
 
-RotorParams rotor_params_from_model(const mjModel* m, const RotorIds& ids) {
-  const int a = ids.actuator;
-  RotorParams p;
-  const double* dyn = m->actuator_dynprm + mjNDYN * a;
-  p.tau_up_s = dyn[0];
-  p.tau_down_s = dyn[1];
-  p.tau_closed_loop_s = dyn[2];
-  p.C_L = m->actuator_gainprm[mjNGAIN * a];
-  const double g5 = m->actuator_gear[6 * a + 5];
-  p.kappa_m = std::fabs(g5);
-  p.spin = g5 < 0.0 ? 1.0 : -1.0;  // reaction opposes the spin
-  p.omega_max_rad_s = m->actuator_actrange[2 * a + 1];
-  return p;
-}
-
-bool read_vehicle_model(const mjModel* m, int userdata_needed, VehicleModel* out, std::string* error) {
+bool read_vehicle_model(const mjModel* m, const RotorSet& rotors, VehicleModel* out, std::string* error) {
   Checker c{error};
   VehicleModel v;
   v.fuselage_body = find(m, mjOBJ_BODY, "fuselage");
@@ -154,29 +84,37 @@ bool read_vehicle_model(const mjModel* m, int userdata_needed, VehicleModel* out
   v.root_dof = m->jnt_dofadr[root];
   if (!read_frame(m, c, "top", v.fuselage_body, v.top)) return false;
   if (!read_frame(m, c, "bottom", v.fuselage_body, v.bottom)) return false;
+  if (rotors.count() != 6) return c.fail("the vehicle needs six rotor actuators, rotor1..rotor6");
   for (int i = 0; i < 6; ++i) {
-    if (!read_rotor(m, c, i, v, v.rotor_ids[i])) return false;
-    v.rotors[i] = rotor_params_from_model(m, v.rotor_ids[i]);
+    v.rotor_ids[i] = rotors.ids(i);
+    v.rotors[i] = rotors.nominal(i);
+    const bool top = i < 3;
+    const std::string name = "rotor" + std::to_string(i + 1);
+    if (rotors.ids(i).body != v.frame(VehicleModel::frame_of_rotor(i)).body)
+      return c.fail("site '" + name + "' must be in body '" + std::string(top ? "top_frame" : "bottom_frame") + "'");
+    // Paper: top rotors counter-clockwise (reaction -C_T w^2), bottom clockwise (+C_T w^2).
+    if (v.rotors[i].spin != (top ? 1.0 : -1.0))
+      return c.fail("actuator '" + name + "': gear[5] = " + fmt(m->actuator_gear[6 * rotors.ids(i).actuator + 5]) +
+                    " has the wrong sign; allowed: " + (top ? "[-1, 0) for top rotors (counter-clockwise)"
+                                                             : "(0, 1] for bottom rotors (clockwise)"));
   }
-  double gyro = 1.0;
-  if (!read_numeric(m, c, "dualhex_rotor_inertia", 0.0, 1e-3, "kg m^2", &v.rotor_inertia_kgm2)) return false;
-  if (!read_numeric(m, c, "dualhex_gyroscopic", 0.0, 1.0, "0 or 1", &gyro)) return false;
-  if (gyro != 0.0 && gyro != 1.0) return c.fail("custom numeric 'dualhex_gyroscopic': data must be 0 or 1");
-  v.gyroscopic = gyro == 1.0;
+  v.rotor_inertia_kgm2 = rotors.config().rotor_inertia_kgm2;
   const int ref_body = find(m, mjOBJ_BODY, "reference");
   v.mocap_reference = ref_body >= 0 ? m->body_mocapid[ref_body] : -1;
-  v.userdata_needed = userdata_needed;
-  if (m->nuserdata < userdata_needed)
-    return c.fail("size nuserdata = " + std::to_string(m->nuserdata) + " is too small; allowed: >= " +
-                  std::to_string(userdata_needed) + " (write <size nuserdata=\"" + std::to_string(userdata_needed) +
-                  "\"/>: the controller state lives in mjData)");
   *out = v;
   return true;
 }
 
 control::VehicleParams controller_params_from_model(const mjModel* m, const VehicleModel& v) {
   mjData* d = mj_makeData(m);
-  mj_kinematics(m, d);  // qpos0: zero tilt
+  const control::VehicleParams p = controller_params_from_model(m, d, v);
+  mj_deleteData(d);
+  return p;
+}
+
+control::VehicleParams controller_params_from_model(const mjModel* m, mjData* d, const VehicleModel& v) {
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];  // zero tilt
+  mj_kinematics(m, d);
   control::VehicleParams p = control::default_vehicle_params();
   double mass = 0.0;
   Vec3 com = Vec3::Zero();
@@ -225,7 +163,6 @@ control::VehicleParams controller_params_from_model(const mjModel* m, const Vehi
   p.omega_max_rad_s = v.rotors[0].omega_max_rad_s;
   p.rotor_inertia_kgm2 = v.rotor_inertia_kgm2;
   p.tilt_limit_rad = m->jnt_range[2 * v.top.roll_joint + 1];
-  mj_deleteData(d);
   return p;
 }
 

@@ -1,73 +1,151 @@
-#include "dualhex/plugin/mocap_pose.h"
 #include "dualhex/plugin/vehicle_plugin.h"
 
+#include <cmath>
 #include <cstring>
 
 #include <Eigen/Geometry>
 
 #include "dualhex/plugin/ideal_measurement.h"
-#include "dualhex/plugin/rotor_model.h"
+#include "dualhex/plugin/engine_plugin.h"
+#include "dualhex/plugin/mocap_pose.h"
+#include "dualhex/plugin/thrust_arrows.h"
 
 namespace dualhex::plugin {
 namespace {
 using control::Vec3;
-}
 
-std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, std::string* error) {
+template <class T>
+T load(const mjtNum* src) {
+  T out;
+  std::memcpy(&out, src, sizeof(T));
+  return out;
+}
+template <class T>
+void store(mjtNum* dst, const T& value) {
+  std::memcpy(dst, &value, sizeof(T));
+}
+static_assert(sizeof(RotorRunState) % sizeof(double) == 0 && sizeof(ReferenceFeedforward) == 12 * sizeof(double));
+}  // namespace
+
+std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* scratch, int instance,
+                                                     std::string* error) {
   std::unique_ptr<VehiclePlugin> p(new VehiclePlugin());
-  p->model_for_sensors_ = m;
-  if (!read_vehicle_model(m, UserdataLayout::kTotal, &p->vehicle_, error)) return nullptr;
-  if (m->nu > kMaxActuators) {
-    *error = "model has " + std::to_string(m->nu) + " actuators; allowed: <= " + std::to_string(kMaxActuators);
+  p->instance_ = instance;
+  ConfigReader config(m, instance, kVehiclePluginName);
+  RotorConfig rotor_config;
+  int mode = 0;
+  config.choice("mode", {"internal", "external"}, &mode);
+  read_rotor_config(config, &rotor_config);
+  control::ControllerSettings settings;
+  config.number("position_rate", 0.0, 1e4, "Hz", &settings.position_rate_hz, true);
+  config.number("attitude_rate", 0.0, 1e4, "Hz", &settings.attitude_rate_hz, true);
+  config.number("frame_rate", 0.0, 1e4, "Hz", &settings.frame_rate_hz, true);
+  if (!config.ok()) {
+    *error = config.error();
     return nullptr;
   }
-  for (int a = 0; a < kMaxActuators; ++a) p->rotor_of_actuator_[a] = -1;
-  for (int i = 0; i < 6; ++i) p->rotor_of_actuator_[p->vehicle_.rotor_ids[i].actuator] = i;
+  p->mode_ = mode == 0 ? ControlMode::kInternal : ControlMode::kExternal;
+  std::string why;
+  if (!p->rotors_.bind(m, instance, rotor_config, 6, &why) || !read_vehicle_model(m, p->rotors_, &p->vehicle_, &why)) {
+    *error = config.where() + ": " + why;
+    return nullptr;
+  }
+  if (p->mode_ == ControlMode::kInternal)
+    p->controller_ = std::make_shared<control::Controller>(controller_params_from_model(m, scratch, p->vehicle_), settings);
   return p;
 }
 
-void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> controller,
-                                   control::ReferenceSpec reference, MeasurementFn measurement) {
+VehiclePlugin* VehiclePlugin::of(const mjModel* m, mjData* d) { return plugin_object<VehiclePlugin>(m, d, kVehiclePluginName); }
+
+const VehiclePlugin* VehiclePlugin::of(const mjModel* m, const mjData* d) { return of(m, const_cast<mjData*>(d)); }
+
+void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> controller) {
   controller_ = std::move(controller);
-  reference_ = std::move(reference);
-  measurement_ = std::move(measurement);
+  if (controller_) mode_ = ControlMode::kInternal;
 }
 
-void VehiclePlugin::init_data(mjData* d) const {
-  const control::ControllerState s;
-  std::memcpy(d->userdata + UserdataLayout::kControllerOffset, &s, sizeof(s));
-  const SensorState ss;
-  std::memcpy(d->userdata + UserdataLayout::kSensorOffset, &ss, sizeof(ss));
-  const control::EstimatorState es;
-  std::memcpy(d->userdata + UserdataLayout::kEstimatorOffset, &es, sizeof(es));
+void VehiclePlugin::set_reference(const control::ReferenceSpec& reference) {
+  reference_ = reference;
+  has_reference_ = true;
 }
 
-bool VehiclePlugin::set_sensors(const SensorConfig& config, const control::EstimatorSettings& estimator,
-                                std::string* error) {
+bool VehiclePlugin::set_sensors(const mjModel* m, const SensorConfig& config,
+                                const control::EstimatorSettings& estimator, std::string* error) {
   sensors_enabled_ = false;
   if (config.mode == SensingMode::kIdeal) return true;
-  if (!sensors_.bind(model_for_sensors_, config, error)) return false;
+  if (!sensors_.bind(m, config, error)) return false;
   estimator_ = control::Estimator(estimator);
   sensors_enabled_ = true;
   return true;
 }
 
-SensorState VehiclePlugin::sensor_state(const mjData* d) const {
-  SensorState s;
-  std::memcpy(&s, d->userdata + UserdataLayout::kSensorOffset, sizeof(s));
-  return s;
+void VehiclePlugin::reset_state(mjtNum* s) {
+  store(s + PluginStateLayout::kRotorRun, default_rotor_run_state());
+  store(s + PluginStateLayout::kFeedforward, ReferenceFeedforward{});
+  store(s + PluginStateLayout::kController, control::ControllerState{});
+  store(s + PluginStateLayout::kSensor, SensorState{});
+  store(s + PluginStateLayout::kEstimator, control::EstimatorState{});
 }
 
-control::EstimatorState VehiclePlugin::estimator_state(const mjData* d) const {
-  control::EstimatorState s;
-  std::memcpy(&s, d->userdata + UserdataLayout::kEstimatorOffset, sizeof(s));
-  return s;
+RotorRunState& VehiclePlugin::rotor_run(const mjModel* m, mjData* d) const {
+  return *reinterpret_cast<RotorRunState*>(state(m, d) + PluginStateLayout::kRotorRun);
+}
+const RotorRunState& VehiclePlugin::rotor_run(const mjModel* m, const mjData* d) const {
+  return *reinterpret_cast<const RotorRunState*>(state(m, d) + PluginStateLayout::kRotorRun);
+}
+ReferenceFeedforward& VehiclePlugin::feedforward(const mjModel* m, mjData* d) const {
+  return *reinterpret_cast<ReferenceFeedforward*>(state(m, d) + PluginStateLayout::kFeedforward);
+}
+
+void VehiclePlugin::set_rotor_faults(const mjModel* m, mjData* d, const std::array<double, 6>& t_fail_s,
+                                     const std::array<double, 6>& thrust_scale) const {
+  RotorRunState& run = rotor_run(m, d);
+  for (int i = 0; i < 6; ++i) {
+    run.fault_time_s[i] = t_fail_s[i];
+    run.fault_thrust_scale[i] = thrust_scale[i];
+  }
+}
+
+control::ControllerState VehiclePlugin::controller_state(const mjModel* m, const mjData* d) const {
+  return load<control::ControllerState>(state(m, d) + PluginStateLayout::kController);
+}
+SensorState VehiclePlugin::sensor_state(const mjModel* m, const mjData* d) const {
+  return load<SensorState>(state(m, d) + PluginStateLayout::kSensor);
+}
+control::EstimatorState VehiclePlugin::estimator_state(const mjModel* m, const mjData* d) const {
+  return load<control::EstimatorState>(state(m, d) + PluginStateLayout::kEstimator);
+}
+
+void VehiclePlugin::commands(const mjModel* m, const mjData* d, double u[6]) const {
+  if (mode_ == ControlMode::kExternal || !controller_) {
+    rotors_.commands_from_ctrl(d, u);
+    return;
+  }
+  const mjtNum* s = state(m, d) + PluginStateLayout::kController + offsetof(control::ControllerState, u) / sizeof(double);
+  for (int i = 0; i < 6; ++i) u[i] = s[i];
+}
+
+control::ReferenceSample VehiclePlugin::reference_sample(const mjModel* m, const mjData* d) const {
+  if (has_reference_) return control::evaluate_reference(reference_, d->time);
+  control::ReferenceSample ref;
+  if (vehicle_.mocap_reference < 0) return ref;
+  const int k = vehicle_.mocap_reference;
+  ref.p_W = Vec3(d->mocap_pos[3 * k], d->mocap_pos[3 * k + 1], d->mocap_pos[3 * k + 2]);
+  const mjtNum* q = d->mocap_quat + 4 * k;
+  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+  ref.euler_rad = control::euler_zyx_from_rotation(quat.normalized().toRotationMatrix());
+  const auto ff = load<ReferenceFeedforward>(state(m, d) + PluginStateLayout::kFeedforward);
+  ref.v_W = Vec3(ff.v_W[0], ff.v_W[1], ff.v_W[2]);
+  ref.a_W = Vec3(ff.a_W[0], ff.a_W[1], ff.a_W[2]);
+  ref.euler_rate_rad_s = Vec3(ff.euler_rate_rad_s[0], ff.euler_rate_rad_s[1], ff.euler_rate_rad_s[2]);
+  ref.euler_acc_rad_s2 = Vec3(ff.euler_acc_rad_s2[0], ff.euler_acc_rad_s2[1], ff.euler_acc_rad_s2[2]);
+  return ref;
 }
 
 control::Measurement VehiclePlugin::estimate(const mjModel* m, const mjData* d) const {
   const control::Measurement truth = ideal_measurement(m, d, vehicle_);
   if (!sensors_enabled_) return truth;
-  const control::EstimatorState es = estimator_state(d);
+  const control::EstimatorState es = estimator_state(m, d);
   if (es.initialized == 0.0) return truth;
   control::Measurement out = estimator_.output(es);
   out.top.rotor_speed_sum_rad_s = truth.top.rotor_speed_sum_rad_s;  // ESC RPM telemetry
@@ -76,99 +154,63 @@ control::Measurement VehiclePlugin::estimate(const mjModel* m, const mjData* d) 
 }
 
 control::Measurement VehiclePlugin::sense(const mjModel* m, mjData* d) const {
-  SensorState ss = sensor_state(d);
-  control::EstimatorState es = estimator_state(d);
+  SensorState ss = sensor_state(m, d);
+  control::EstimatorState es = estimator_state(m, d);
   control::EstimatorInput in;
   control::BootInput boot;
   bool booted = false;
   sensors_.sample(m, d, ss, &in, &boot, &booted);
   if (booted) estimator_.initialize(boot, es);
   estimator_.step(in, es);
-  std::memcpy(d->userdata + UserdataLayout::kSensorOffset, &ss, sizeof(ss));
-  std::memcpy(d->userdata + UserdataLayout::kEstimatorOffset, &es, sizeof(es));
+  store(state(m, d) + PluginStateLayout::kSensor, ss);
+  store(state(m, d) + PluginStateLayout::kEstimator, es);
   control::Measurement out = estimator_.output(es);
   for (int f = 0; f < 2; ++f) {
     double sum = 0.0;
-    for (int k = 0; k < 3; ++k) sum += d->act[vehicle_.rotor_ids[3 * f + k].act_adr];
+    for (int k = 0; k < 3; ++k) sum += rotors_.speed(d, 3 * f + k);
     (f == 0 ? out.top : out.bottom).rotor_speed_sum_rad_s = sum;  // ESC RPM telemetry
   }
   return out;
 }
 
-control::ControllerState VehiclePlugin::controller_state(const mjData* d) const {
-  control::ControllerState s;
-  std::memcpy(&s, d->userdata + UserdataLayout::kControllerOffset, sizeof(s));
-  return s;
-}
-
-mjtNum VehiclePlugin::act_dyn(const mjModel*, const mjData* d, int actuator) const {
-  const int i = rotor_of_actuator(actuator);
-  if (i < 0) return 0.0;
-  return rotor_acceleration(vehicle_.rotors[i], d->act[vehicle_.rotor_ids[i].act_adr], d->ctrl[actuator]);
-}
-
-mjtNum VehiclePlugin::act_gain(const mjModel*, const mjData* d, int actuator) const {
-  // force = gain * act = C_L w * w: the thrust along the rotor site's z; the gear's sixth
-  // component turns the same force into the drag torque -/+ kappa f about that axis.
-  const int i = rotor_of_actuator(actuator);
-  if (i < 0) return 0.0;
-  const double scale = d->time >= fault_time_s_[i] ? fault_scale_[i] : 1.0;
-  return scale * vehicle_.rotors[i].C_L * d->act[vehicle_.rotor_ids[i].act_adr];
-}
-
-void VehiclePlugin::set_rotor_faults(const std::array<double, 6>& t_fail_s, const std::array<double, 6>& thrust_scale) {
-  fault_time_s_ = t_fail_s;
-  fault_scale_ = thrust_scale;
-}
-
-void VehiclePlugin::passive(const mjModel* m, mjData* d) const {
-  // The controller runs first, here: MuJoCo calls mjcb_passive before mjcb_control, and the
-  // spin-up reaction below needs this instant's command. Run later (mjcb_control only), the
-  // reaction would use whatever command the previous mj_forward left in d->ctrl, so an extra
-  // mj_forward at the same time would change the next step (tests/plugin_test.cc guards it).
-  // Position and velocity stages are complete at this point, which is all the controller reads.
-  control(m, d);
-  if (!vehicle_.gyroscopic || vehicle_.rotor_inertia_kgm2 == 0.0) return;
-  // Each rotor carries spin momentum h = spin I_r w z_F. Turning it with the frame (w_F x h)
-  // and spinning it up (I_r dw/dt z_F) takes a torque the rotor's reaction returns to the frame:
-  // tau_F = -w_F x h - spin I_r (dw/dt) z_F, with dw/dt the motor model at the current command,
-  // the same value mjcb_act_dyn returns for this state.
-  for (int f = 0; f < 2; ++f) {
-    const int b = vehicle_.frame(f).body;
-    const Vec3 w_F_W(d->cvel[6 * b], d->cvel[6 * b + 1], d->cvel[6 * b + 2]);  // angular part, world axes
-    const Vec3 z_W(d->xmat[9 * b + 2], d->xmat[9 * b + 5], d->xmat[9 * b + 8]);
-    double momentum = 0.0, spin_up = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const int i = 3 * f + k;
-      const RotorParams& r = vehicle_.rotors[i];
-      const double w = d->act[vehicle_.rotor_ids[i].act_adr];
-      momentum += r.spin * vehicle_.rotor_inertia_kgm2 * w;
-      spin_up += r.spin * vehicle_.rotor_inertia_kgm2 *
-                 rotor_acceleration(r, w, d->ctrl[vehicle_.rotor_ids[i].actuator]);
-    }
-    const Vec3 torque_W = -w_F_W.cross(momentum * z_W) - spin_up * z_W;
-    mjtNum force[3] = {0, 0, 0};
-    mjtNum torque[3] = {torque_W.x(), torque_W.y(), torque_W.z()};
-    mj_applyFT(m, d, force, torque, d->xipos + 3 * b, b, d->qfrc_passive);
+void VehiclePlugin::run_controller(const mjModel* m, mjData* d) const {
+  if (mode_ == ControlMode::kExternal || !controller_) {
+    if (sensors_enabled_) sense(m, d);  // the estimate is still made and readable
+    return;
   }
+  control::ControllerState s = controller_state(m, d);
+  // A second call at one instant (a repeated mj_forward) would compute the measurement only to
+  // find no loop due. (Sensors mode keeps its own idempotent sampling.)
+  if (!sensors_enabled_ && !controller_->due(d->time, s)) return;
+  const control::Measurement meas = sensors_enabled_ ? sense(m, d) : ideal_measurement(m, d, vehicle_);
+  const control::ReferenceSample ref = reference_sample(m, d);
+  if (controller_->step(d->time, meas, ref, s)) store(state(m, d) + PluginStateLayout::kController, s);
+  // The ghost shows the trajectory (the mocap body is the reference only without one).
+  if (has_reference_ && vehicle_.mocap_reference >= 0)
+    set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, s.ref_euler_rad);
 }
 
-void VehiclePlugin::control(const mjModel* m, mjData* d) const {
-  if (!controller_ && !sensors_enabled_) return;
-  // A second call at one instant (mjcb_control after mjcb_passive, or a repeated mj_forward)
-  // would compute the measurement only to find no loop due: d->ctrl and the mocap ghost already
-  // hold this instant's values. (Sensors mode keeps its own idempotent sampling.)
-  if (!sensors_enabled_ && !controller_->due(d->time, controller_state(d))) return;
-  const control::Measurement meas = sensors_enabled_ ? sense(m, d)
-                                    : measurement_   ? measurement_(m, d)
-                                                     : ideal_measurement(m, d, vehicle_);
-  if (!controller_) return;
-  const control::ReferenceSample ref = control::evaluate_reference(reference_, d->time);
-  control::ControllerState s = controller_state(d);
-  if (controller_->step(d->time, meas, ref, s))
-    std::memcpy(d->userdata + UserdataLayout::kControllerOffset, &s, sizeof(s));
-  for (int i = 0; i < 6; ++i) d->ctrl[vehicle_.rotor_ids[i].actuator] = s.u[i];
-  if (vehicle_.mocap_reference >= 0) set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, s.ref_euler_rad);
+void VehiclePlugin::compute_passive(const mjModel* m, mjData* d) const {
+  // The controller runs first, here: the spin-up reaction below needs this instant's command.
+  // Position and velocity stages are complete at this point, which is all the controller reads.
+  run_controller(m, d);
+  double u[6];
+  commands(m, d, u);
+  rotors_.apply_reactions(m, d, u, rotor_run(m, d));
+}
+
+void VehiclePlugin::act_dot(const mjModel* m, mjData* d) const {
+  double u[6];
+  commands(m, d, u);
+  rotors_.act_dot(d, u, rotor_run(m, d));
+}
+
+void VehiclePlugin::compute_actuator(const mjModel* m, mjData* d) const { rotors_.thrust(d, rotor_run(m, d)); }
+
+void VehiclePlugin::advance(const mjModel*, mjData* d) const { rotors_.clamp_speeds(d); }
+
+void VehiclePlugin::visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const {
+  add_thrust_arrows(m, d, rotors_, opt, scn);
 }
 
 }  // namespace dualhex::plugin

@@ -27,8 +27,15 @@ struct Imperfections {
 // constants over +-10 %, in fixed patterns so that every run is the same.
 Imperfections imperfect_vehicle();
 
-// Applies to m (body_ipos, body_mass, body_inertia, actuator gainprm, gear, dynprm) and refreshes v's rotor parameters.
-// Returns false with a message naming the field if a scale is not finite and positive.
-bool apply_imperfections(mjModel* m, VehicleModel* v, const Imperfections& imp, std::string* error);
+// Checks every field; false with a message naming the field and the allowed range.
+bool check_imperfections(const Imperfections& imp, std::string* error);
+
+// The model's part, applied to m before its mjData are made: body_ipos, body_mass,
+// body_inertia, and each rotor's gear (kappa scaled by C_T_scale / C_L_scale, so that the drag
+// torque, gear[5] times the scaled thrust, scales with C_T_scale).
+bool apply_model_imperfections(mjModel* m, const VehicleModel& v, const Imperfections& imp, std::string* error);
+
+// The rotors' part, per mjData: C_L and motor time-constant scales into the per-run state.
+void apply_rotor_imperfections(const Imperfections& imp, RotorRunState* run);
 
 }  // namespace dualhex::plugin

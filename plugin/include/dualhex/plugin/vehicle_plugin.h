@@ -1,19 +1,25 @@
-// The dual-frame hexacopter inside MuJoCo's step: rotor dynamics (activation = rotor speed),
-// thrust (actuator gain C_L w), drag torque (actuator gear), the reaction torques of the
-// spinning rotors (gyroscopic and spin-up, added in mjcb_passive), and the controller at its
-// own rates. The controller runs at the start of mjcb_passive (position and velocity stages
-// done; velocity-stage *sensordata* not yet), so the reactions see this instant's command;
-// mjcb_control calls it again, which does nothing new (loops are scheduled by d->time).
+// The dual-frame hexacopter as a MuJoCo engine plugin, "dualhex.vehicle" (engine_plugin.cc
+// registers it when libdualhex_plugin is loaded). One VehiclePlugin object exists per
+// mjData (MuJoCo keeps it in d->plugin_data); it holds what does not evolve (the model's ids,
+// the rotor constants, the controller and its settings, an optional reference trajectory, the
+// sensor models' settings). Everything that evolves is in d->act (rotor speeds) and
+// d->plugin_state (PluginStateLayout), so mj_copyData, mj_getState(mjSTATE_FULLPHYSICS) /
+// mj_setState and mujoco.rollout continue a flight bit for bit.
 //
-// One VehiclePlugin serves one mjModel and any number of mjData of it; it holds no evolving
-// state (that lives in mjData::userdata and act), so copied mjData continue bit for bit and
-// several threads may step different mjData at once.
-//
-// It never writes xfrc_applied or qfrc_applied: those stay free for users and tests.
+// Where it runs inside mj_step:
+//   PASSIVE compute  (mj_passive, position and velocity stages done): the sensors and the
+//                    estimator, the controller at its own rates (scheduled by d->time), the
+//                    reference ghost; then the rotors' gyroscopic and spin-up reactions, which
+//                    need this instant's command.
+//   actuator_act_dot the rotor speed dynamics, at the controller's command (internal mode) or
+//                    at d->ctrl (external mode).
+//   ACTUATOR compute thrust C_L w^2 into actuator_force (the gear adds the drag torque).
+//   advance          clamps the rotor speeds to [0, w_max].
+//   visualize        the thrust arrows.
+// It never writes xfrc_applied, qfrc_applied or ctrl: those stay the user's.
 #pragma once
 
 #include <array>
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -22,101 +28,116 @@
 #include "dualhex/controller/controller.h"
 #include "dualhex/controller/estimator.h"
 #include "dualhex/controller/reference.h"
+#include "dualhex/plugin/rotor_set.h"
 #include "dualhex/plugin/sensors.h"
 #include "dualhex/plugin/vehicle_model.h"
 
 namespace dualhex::plugin {
 
-// Where the plugin's state sits in d->userdata (doubles).
-// The sensor and estimator states follow the controller's (used in sensors mode; the space is
-// always reserved so one model serves both modes).
-struct UserdataLayout {
-  static constexpr int kControllerOffset = 0;
-  static constexpr int kSensorOffset = kControllerOffset + control::kControllerStateDoubles;
-  static constexpr int kEstimatorOffset = kSensorOffset + kSensorStateDoubles;
-  static constexpr int kTotal = kEstimatorOffset + control::kEstimatorStateDoubles;
+inline constexpr char kVehiclePluginName[] = "dualhex.vehicle";
+
+enum class ControlMode { kInternal, kExternal };
+
+// Feedforward that goes with the mocap reference (internal mode, no trajectory set): the
+// derivatives of the reference pose, which a user's C or Python code writes each step into
+// d->plugin_state at PluginStateLayout::kFeedforward (zero after a reset).
+struct ReferenceFeedforward {
+  double v_W[3];               // m/s, reference velocity of the composite centre of mass
+  double a_W[3];               // m/s^2
+  double euler_rate_rad_s[3];  // Z-Y-X Euler angle rates (roll, pitch, yaw)
+  double euler_acc_rad_s2[3];
 };
 
-// Source of the measurement the controller sees (ideal truth by default). Called where the
-// controller runs (start of mjcb_passive); must be a pure function of (m, d) so repeated calls agree.
-using MeasurementFn = std::function<control::Measurement(const mjModel*, const mjData*)>;
+// Where the plugin's state sits in its plugin_state block (doubles).
+struct PluginStateLayout {
+  static constexpr int kRotorRun = 0;
+  static constexpr int kFeedforward = kRotorRun + kRotorRunStateDoubles;
+  static constexpr int kController = kFeedforward + sizeof(ReferenceFeedforward) / sizeof(double);
+  static constexpr int kSensor = kController + control::kControllerStateDoubles;
+  static constexpr int kEstimator = kSensor + kSensorStateDoubles;
+  static constexpr int kTotal = kEstimator + control::kEstimatorStateDoubles;
+};
 
 class VehiclePlugin {
  public:
-  // Reads and validates the vehicle in m. Returns null and sets *error on a bad model.
-  static std::unique_ptr<VehiclePlugin> create(const mjModel* m, std::string* error);
+  // Reads and validates instance `instance` of m (config keys, bodies, hinges, rotors) and
+  // builds the default controller for the compiled model. `scratch` is d being made (its
+  // kinematics are used, then recomputed by MuJoCo). Null and *error on a bad model.
+  static std::unique_ptr<VehiclePlugin> create(const mjModel* m, mjData* scratch, int instance, std::string* error);
 
-  // The seam for the controller: once set, the step asks it for rotor commands whenever a
-  // loop is due (by d->time). Without one, d->ctrl is left to the caller.
-  void set_controller(std::shared_ptr<const control::Controller> controller, control::ReferenceSpec reference,
-                      MeasurementFn measurement = nullptr);
+  // The plugin object of the first dualhex.vehicle instance in d, or null.
+  static VehiclePlugin* of(const mjModel* m, mjData* d);
+  static const VehiclePlugin* of(const mjModel* m, const mjData* d);
 
+  // --- configuration (per mjData; copied by mj_copyData) ---------------------------------
+  // Replaces the controller (settings, nominal vehicle) and, when `reference` is given,
+  // follows that trajectory instead of the mocap body (and moves the ghost to it).
+  void set_controller(std::shared_ptr<const control::Controller> controller);
+  void set_reference(const control::ReferenceSpec& reference);
+  void clear_reference() { has_reference_ = false; }
   // Sensors mode: the controller reads the estimator's output, computed just before it from
-  // the sensor models (sensors.h) before the controller runs. Ideal mode (the default, or
-  // config.mode == kIdeal): the truth. False and *error if the model lacks the sensors.
-  bool set_sensors(const SensorConfig& config, const control::EstimatorSettings& estimator, std::string* error);
+  // the sensor models. Ideal mode (config.mode == kIdeal): the truth. False and *error if the
+  // model lacks the sensors.
+  bool set_sensors(const mjModel* m, const SensorConfig& config, const control::EstimatorSettings& estimator,
+                   std::string* error);
+
+  // --- per-run settings, in d->plugin_state ---------------------------------------------
+  RotorRunState& rotor_run(const mjModel* m, mjData* d) const;
+  const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const;
+  ReferenceFeedforward& feedforward(const mjModel* m, mjData* d) const;
+  // Rotor faults: from time t_fail_s[i] on, rotor i (0-based) makes thrust_scale[i] of its
+  // thrust and drag (a lost or damaged propeller).
+  void set_rotor_faults(const mjModel* m, mjData* d, const std::array<double, 6>& t_fail_s,
+                        const std::array<double, 6>& thrust_scale) const;
+
+  // --- what it is and sees ----------------------------------------------------------------
+  ControlMode mode() const { return mode_; }
+  const VehicleModel& vehicle() const { return vehicle_; }
+  const RotorSet& rotors() const { return rotors_; }
+  const control::Controller* controller() const { return controller_.get(); }
+  bool has_reference() const { return has_reference_; }
+  const control::ReferenceSpec& reference() const { return reference_; }
+  // The reference the controller follows at d->time: the trajectory, or the mocap pose
+  // with the feedforward array.
+  control::ReferenceSample reference_sample(const mjModel* m, const mjData* d) const;
   bool sensors_enabled() const { return sensors_enabled_; }
   const SensorSuite& sensors() const { return sensors_; }
   const control::Estimator& estimator() const { return estimator_; }
-  // What the controller sees in d: the estimate (sensors mode; valid once the step's callbacks ran)
-  // or the truth (ideal mode).
+  // What the controller sees in d: the estimate (sensors mode, once booted) or the truth.
   control::Measurement estimate(const mjModel* m, const mjData* d) const;
-  SensorState sensor_state(const mjData* d) const;
-  control::EstimatorState estimator_state(const mjData* d) const;
+  control::ControllerState controller_state(const mjModel* m, const mjData* d) const;
+  SensorState sensor_state(const mjModel* m, const mjData* d) const;
+  control::EstimatorState estimator_state(const mjModel* m, const mjData* d) const;
+  // The six commands the rotors follow now (the controller's, or d->ctrl in external mode).
+  void commands(const mjModel* m, const mjData* d, double u[6]) const;
 
-  // Rotor faults: from time t_fail_s[i] on, rotor i (0-based) makes thrust_scale[i] of its
-  // thrust and drag (a lost or damaged propeller). A pure function of d->time: deterministic.
-  void set_rotor_faults(const std::array<double, 6>& t_fail_s, const std::array<double, 6>& thrust_scale);
-
-  const VehicleModel& vehicle() const { return vehicle_; }
-  VehicleModel& mutable_vehicle() { return vehicle_; }
-  const control::Controller* controller() const { return controller_.get(); }
-  const control::ReferenceSpec& reference() const { return reference_; }
-
-  // Writes the initial plugin state into d->userdata. Call after mj_makeData / mj_resetData.
-  void init_data(mjData* d) const;
-  // The controller state stored in d (a copy: the storage is a double array).
-  control::ControllerState controller_state(const mjData* d) const;
-
-  // Callback bodies (the 2.2.2 registration in mujoco222_callbacks.cc dispatches here).
-  mjtNum act_dyn(const mjModel* m, const mjData* d, int actuator) const;
-  mjtNum act_gain(const mjModel* m, const mjData* d, int actuator) const;
-  void passive(const mjModel* m, mjData* d) const;
-  void control(const mjModel* m, mjData* d) const;
-
-  // Index 0..5 of the rotor driven by an actuator, or -1.
-  int rotor_of_actuator(int actuator) const { return actuator >= 0 && actuator < kMaxActuators ? rotor_of_actuator_[actuator] : -1; }
+  // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
+  static int state_size() { return PluginStateLayout::kTotal; }
+  static void reset_state(mjtNum* state);
+  void compute_passive(const mjModel* m, mjData* d) const;
+  void act_dot(const mjModel* m, mjData* d) const;
+  void compute_actuator(const mjModel* m, mjData* d) const;
+  void advance(const mjModel* m, mjData* d) const;
+  void visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const;
 
  private:
-  static constexpr int kMaxActuators = 64;
   VehiclePlugin() = default;
+  mjtNum* state(const mjModel* m, mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
+  const mjtNum* state(const mjModel* m, const mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
+  // Runs the sensors and the estimator (idempotent at one time) and returns the estimate.
+  control::Measurement sense(const mjModel* m, mjData* d) const;
+  void run_controller(const mjModel* m, mjData* d) const;
+
+  int instance_ = -1;
+  ControlMode mode_ = ControlMode::kInternal;
+  RotorSet rotors_;
   VehicleModel vehicle_;
-  int rotor_of_actuator_[kMaxActuators];
   std::shared_ptr<const control::Controller> controller_;
+  bool has_reference_ = false;
   control::ReferenceSpec reference_;
-  MeasurementFn measurement_;
-  std::array<double, 6> fault_time_s_{kNever, kNever, kNever, kNever, kNever, kNever};
-  std::array<double, 6> fault_scale_{1, 1, 1, 1, 1, 1};
-  static constexpr double kNever = 1e300;
-  const mjModel* model_for_sensors_ = nullptr;  // the model create() validated (ids are resolved on it)
   bool sensors_enabled_ = false;
   SensorSuite sensors_;
   control::Estimator estimator_;
-  // Runs the sensors and the estimator (idempotent at one time) and returns the estimate.
-  control::Measurement sense(const mjModel* m, mjData* d) const;
-};
-
-// Registers p for m (and installs the process-wide callbacks once). The registration ends
-// when the returned handle is destroyed; p and m must outlive it.
-class Registration {
- public:
-  Registration(const mjModel* m, const VehiclePlugin* p);
-  ~Registration();
-  Registration(const Registration&) = delete;
-  Registration& operator=(const Registration&) = delete;
-
- private:
-  const mjModel* model_;
 };
 
 }  // namespace dualhex::plugin

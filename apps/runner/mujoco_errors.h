@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace dualhex::plugin {
+namespace dualhex::runner {
 
 class MujocoError : public std::runtime_error {
  public:
@@ -21,4 +21,4 @@ std::string last_mujoco_warning();
 int mujoco_warning_count();
 void clear_mujoco_warnings();
 
-}  // namespace dualhex::plugin
+}  // namespace dualhex::runner

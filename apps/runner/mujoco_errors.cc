@@ -1,10 +1,10 @@
-#include "dualhex/plugin/mujoco_errors.h"
+#include "runner/mujoco_errors.h"
 
 #include <mutex>
 
 #include <mujoco/mujoco.h>
 
-namespace dualhex::plugin {
+namespace dualhex::runner {
 namespace {
 
 thread_local std::string last_warning;
@@ -33,4 +33,4 @@ void clear_mujoco_warnings() {
   warning_count = 0;
 }
 
-}  // namespace dualhex::plugin
+}  // namespace dualhex::runner

@@ -1,0 +1,42 @@
+// Reading an engine plugin instance's <config> values (strings in the MJCF) into typed
+// settings, each checked against its allowed range. A bad value yields a message naming the
+// plugin, the instance, the key, the value and the allowed range; the plugin's init then
+// reports it with mju_warning and returns -1, so mj_loadXML fails with that message.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace dualhex::plugin {
+
+class ConfigReader {
+ public:
+  ConfigReader(const mjModel* m, int instance, std::string plugin_name);
+
+  // A number in [lo, hi] (open ends when lo_open / hi_open). Absent key: *out keeps the default.
+  bool number(const char* key, double lo, double hi, const char* unit, double* out, bool lo_open = false,
+              bool hi_open = false);
+  // "true"/"false" (also 1/0).
+  bool boolean(const char* key, bool* out);
+  // One of the listed words; *out is its index.
+  bool choice(const char* key, const std::vector<std::string>& words, int* out);
+
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+  // "plugin 'dualhex.vehicle', instance 'dualhex'"
+  std::string where() const;
+
+ private:
+  bool fail(const std::string& message);
+  const mjModel* m_;
+  int instance_;
+  std::string plugin_name_;
+  std::string error_;
+};
+
+// The name of plugin instance i in m ("" when unnamed).
+std::string plugin_instance_name(const mjModel* m, int instance);
+
+}  // namespace dualhex::plugin

@@ -1,0 +1,106 @@
+// The mjpPlugin front ends of VehiclePlugin and RigidMultirotor: MuJoCo's callbacks, each
+// forwarding to the object kept in d->plugin_data[instance]. One template serves both.
+#include "dualhex/plugin/engine_plugin.h"
+
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "dualhex/plugin/rigid_multirotor.h"
+#include "dualhex/plugin/vehicle_plugin.h"
+
+namespace dualhex::plugin {
+namespace {
+
+// The config keys: plugin/README.md documents each with unit, default and range. MuJoCo's
+// compiler rejects any other key of an instance, naming it.
+const char* const kVehicleKeys[] = {"mode",     "thrust_coefficient", "omega_max",     "tau_up",
+                                    "tau_down", "tau_esc",            "rotor_inertia", "gyroscopic",
+                                    "position_rate", "attitude_rate", "frame_rate"};
+const char* const kRigidKeys[] = {"thrust_coefficient", "omega_max",     "tau_up",    "tau_down",
+                                  "tau_esc",            "rotor_inertia", "gyroscopic"};
+
+template <class P>
+P* object(const mjData* d, int instance) {
+  return reinterpret_cast<P*>(d->plugin_data[instance]);
+}
+
+template <class P>
+struct Glue {
+  static int nstate(const mjModel*, int) { return P::state_size(); }
+
+  static int init(const mjModel* m, mjData* d, int instance) {
+    std::string error;
+    std::unique_ptr<P> p;
+    try {
+      p = P::create(m, d, instance, &error);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (!p) {
+      // MuJoCo turns the -1 into "plugin->init failed"; the warning carries the reason.
+      mju_warning("%s", error.c_str());
+      return -1;
+    }
+    P::reset_state(d->plugin_state + m->plugin_stateadr[instance]);
+    d->plugin_data[instance] = reinterpret_cast<uintptr_t>(p.release());
+    return 0;
+  }
+  static void destroy(mjData* d, int instance) {
+    delete object<P>(d, instance);
+    d->plugin_data[instance] = 0;
+  }
+  // mj_copyData has copied plugin_state; the per-mjData settings follow it here.
+  static void copy(mjData* dest, const mjModel*, const mjData* src, int instance) {
+    *object<P>(dest, instance) = *object<P>(src, instance);
+  }
+  static void reset(const mjModel*, mjtNum* state, void*, int) { P::reset_state(state); }
+  static void compute(const mjModel* m, mjData* d, int instance, int capability) {
+    if (capability == mjPLUGIN_PASSIVE) object<P>(d, instance)->compute_passive(m, d);
+    else if (capability == mjPLUGIN_ACTUATOR) object<P>(d, instance)->compute_actuator(m, d);
+  }
+  static void act_dot(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->act_dot(m, d); }
+  static void advance(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->advance(m, d); }
+  static void visualize(const mjModel* m, mjData* d, const mjvOption* opt, mjvScene* scn, int instance) {
+    object<P>(d, instance)->visualize(m, d, opt, scn);
+  }
+
+  template <size_t N>
+  static void register_as(const char* name, const char* const (&keys)[N]) {
+    mjpPlugin p;
+    mjp_defaultPlugin(&p);
+    p.name = name;
+    p.nattribute = static_cast<int>(N);
+    p.attributes = keys;
+    p.capabilityflags = mjPLUGIN_ACTUATOR | mjPLUGIN_PASSIVE;
+    p.nstate = nstate;
+    p.init = init;
+    p.destroy = destroy;
+    p.copy = copy;
+    p.reset = reset;
+    p.compute = compute;
+    p.advance = advance;
+    p.visualize = visualize;
+    p.actuator_act_dot = act_dot;
+    mjp_registerPlugin(&p);  // an identical second registration is accepted
+  }
+};
+
+}  // namespace
+
+void register_engine_plugins() {
+  Glue<VehiclePlugin>::register_as(kVehiclePluginName, kVehicleKeys);
+  Glue<RigidMultirotor>::register_as(kRigidPluginName, kRigidKeys);
+}
+
+int find_plugin_instance(const mjModel* m, const char* plugin_name) {
+  int slot = -1;
+  if (!mjp_getPlugin(plugin_name, &slot)) return -1;
+  for (int i = 0; i < m->nplugin; ++i)
+    if (m->plugin[i] == slot) return i;
+  return -1;
+}
+
+mjPLUGIN_LIB_INIT(dualhex_plugin) { register_engine_plugins(); }
+
+}  // namespace dualhex::plugin

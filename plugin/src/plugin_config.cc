@@ -1,0 +1,77 @@
+#include "dualhex/plugin/plugin_config.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace dualhex::plugin {
+namespace {
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+std::string plugin_instance_name(const mjModel* m, int instance) {
+  const char* name = mj_id2name(m, mjOBJ_PLUGIN, instance);
+  return name ? name : "";
+}
+
+ConfigReader::ConfigReader(const mjModel* m, int instance, std::string plugin_name)
+    : m_(m), instance_(instance), plugin_name_(std::move(plugin_name)) {}
+
+std::string ConfigReader::where() const {
+  const std::string name = plugin_instance_name(m_, instance_);
+  return "plugin '" + plugin_name_ + "', instance " + (name.empty() ? "#" + std::to_string(instance_) : "'" + name + "'");
+}
+
+bool ConfigReader::fail(const std::string& message) {
+  if (error_.empty()) error_ = where() + ": " + message;
+  return false;
+}
+
+bool ConfigReader::number(const char* key, double lo, double hi, const char* unit, double* out, bool lo_open,
+                          bool hi_open) {
+  const char* text = mj_getPluginConfig(m_, instance_, key);
+  if (!text || !*text) return true;
+  const std::string range = std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]") +
+                            (unit && *unit ? std::string(" ") + unit : std::string());
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text, &end);
+  while (end && (*end == ' ' || *end == '\t')) ++end;
+  if (end == text || (end && *end) || errno == ERANGE)
+    return fail(std::string("config key '") + key + "' = \"" + text + "\" is not a number; allowed: " + range);
+  const bool in = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  if (!in) return fail(std::string("config key '") + key + "' = " + text + " is out of range; allowed: " + range);
+  *out = v;
+  return true;
+}
+
+bool ConfigReader::boolean(const char* key, bool* out) {
+  const char* text = mj_getPluginConfig(m_, instance_, key);
+  if (!text || !*text) return true;
+  const std::string s(text);
+  if (s == "true" || s == "1") *out = true;
+  else if (s == "false" || s == "0") *out = false;
+  else return fail(std::string("config key '") + key + "' = \"" + s + "\"; allowed: true, false");
+  return true;
+}
+
+bool ConfigReader::choice(const char* key, const std::vector<std::string>& words, int* out) {
+  const char* text = mj_getPluginConfig(m_, instance_, key);
+  if (!text || !*text) return true;
+  std::string allowed;
+  for (size_t i = 0; i < words.size(); ++i) {
+    if (words[i] == text) {
+      *out = static_cast<int>(i);
+      return true;
+    }
+    allowed += (i ? ", " : "") + words[i];
+  }
+  return fail(std::string("config key '") + key + "' = \"" + text + "\"; allowed: " + allowed);
+}
+
+}  // namespace dualhex::plugin
