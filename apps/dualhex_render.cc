@@ -1,7 +1,7 @@
 // dualhex-render: offscreen video of a dual-frame hexacopter scenario (OSMesa + MuJoCo).
 //   dualhex-render SCENARIO.xml -o FLIGHT.mp4 [--width W --height H --fps F --preset fast|high]
 //                  [--camera chase|fixed|top|side|NAME] [--start S --duration D]
-//                  [--vehicle nominal|imperfect] [--out-dir DIR]
+//                  [--vehicle nominal|imperfect] [--out-dir DIR] [--no-thrust-arrows]
 //   dualhex-render SCENARIO.xml --frames DIR ...     (PNG stills instead of a video)
 //   dualhex-render SCENARIO.xml --still T -o X.png   (one frame at time T)
 // The flight is dualhex-sim's, through runner::run_scenario (same physics, controller and
@@ -79,7 +79,7 @@ bool ends_with_png(const std::string& p) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "dualhex-render: offscreen video of a dual-frame hexacopter scenario (MuJoCo 2.2.2, OSMesa, ffmpeg).\n"
+      "dualhex-render: offscreen video of a dual-frame hexacopter scenario (MuJoCo 4, OSMesa, ffmpeg).\n"
       "The flight is exactly dualhex-sim's; frames are paced by simulated time (frame k at start + k/fps).\n"
       "Exit codes: 0 rendered (the flight verdict is printed), 1 rendering failed or interrupted,\n"
       "2 bad input, ffmpeg missing or output not writable."};
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, output, frames_dir, out_dir, vehicle, preset = "fast", camera = "chase";
   int width = 1280, height = 720;
   double fps = 30.0, start = 0.0, duration = -1.0, still = -1.0;
+  bool no_thrust_arrows = false;
   app.add_option("scenario", scenario_path, "Scenario file (scenarios/README.md)")->required();
   CLI::Option* o_out = app.add_option("-o,--output", output,
                                       "Video file (H.264 MP4 via ffmpeg), or the PNG file with --still");
@@ -117,6 +118,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"nominal", "imperfect"}));
   app.add_option("--out-dir", out_dir,
                  "Also keep trace.csv and summary.json of the run in DIR (identical to dualhex-sim run)");
+  app.add_flag("--no-thrust-arrows", no_thrust_arrows,
+               "Hide the thrust arrows (drawn by the vehicle plugin, 0.05 m per N; hidden by turning off "
+               "the rotors' actuator group)");
   o_frames->excludes(o_out);
   o_still->excludes(o_frames)->excludes(o_start)->excludes(o_duration);
 
@@ -204,6 +208,7 @@ int main(int argc, char** argv) {
   settings.height = height;
   settings.preset = preset == "high" ? dualhex::render::Preset::kHigh : dualhex::render::Preset::kFast;
   settings.camera = camera;
+  settings.thrust_arrows = !no_thrust_arrows;
 
   dualhex::render::VideoEncoder encoder;
   if (mode == Mode::kVideo && !encoder.open(ffmpeg, output, width, height, fps, &error)) {

@@ -11,5 +11,6 @@
   <expect metric="lost_control" min="1"/>
   <expect metric="roll_pitch_max_deg" max="5"/>
   <expect metric="max_frame_tilt_deg" max="20.5"/>
-  <expect metric="final_position_error_m" max="0.05"/>
+  <!-- Imperfect: 0.116 m (measured on MuJoCo 4.0.1): the centre-of-mass offset costs tilt margin during the recovery. -->
+  <expect metric="final_position_error_m" max="0.05" max_imperfect="0.25"/>
 </scenario>

@@ -94,7 +94,7 @@ rm -rf "$WORK/b16"
 
 # --- 4. Timestep study ------------------------------------------------------------
 dualhex_log bench "timestep study: dt = 0.25, 0.5, 1, 2 ms"
-/usr/bin/python3 "$ROOT/scripts/timestep_study.py" --sim "$SIM" --out "$WORK/timestep" --json "$WORK/timestep.json"
+"$ROOT/.venv/bin/python" "$ROOT/scripts/timestep_study.py" --sim "$SIM" --out "$WORK/timestep" --json "$WORK/timestep.json"
 rm -rf "$WORK/timestep"
 
 # --- 5. Report --------------------------------------------------------------------
@@ -109,7 +109,7 @@ cat >"$WORK/machine.json" <<EOF
  "date": "$(date -u +%Y-%m-%dT%H:%MZ)", "command": "$COMMAND",
  "repetitions": $REPETITIONS, "monte_carlo_samples": $MC_SAMPLES}
 EOF
-/usr/bin/python3 "$ROOT/scripts/bench_report.py" --dir "$WORK" --json "$OUT_DIR/results.json" --md "$OUT_DIR/results.md"
+"$ROOT/.venv/bin/python" "$ROOT/scripts/bench_report.py" --dir "$WORK" --json "$OUT_DIR/results.json" --md "$OUT_DIR/results.md"
 cp "$WORK/gbench.json" "$OUT_DIR/gbench.json"
 dualhex_log bench "wrote $(dualhex_pretty_dir "$OUT_DIR")results.json, results.md, gbench.json (load at end: $load_end)"
 cat "$OUT_DIR/results.md"

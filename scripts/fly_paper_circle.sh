@@ -20,7 +20,7 @@ echo "dualhex: flying scenarios/paper_circle.xml -> $OUT/"
 status=0
 build/apps/dualhex-sim run scenarios/paper_circle.xml --out "$OUT" || status=$?
 if [[ $status -eq 2 ]]; then exit 2; fi
-/usr/bin/python3 scripts/plot_run.py "$OUT"
+.venv/bin/python scripts/plot_run.py "$OUT"
 if [[ $VIDEO -eq 1 ]]; then
   build/apps/dualhex-render scenarios/paper_circle.xml -o "$OUT/flight.mp4"
 fi

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Writes the comparison vehicles of issue 8 (models/README.md, docs/efficiency.md):
 
   models/fixed_tilt_hex_20.xml, models/fixed_tilt_hex_30.xml  fixed-tilt hexarotor (OTHex-style)
@@ -12,7 +12,7 @@ rotor canted about its own arm by beta_i = spin_i * alpha: the tangential thrust
 yaw moment then adds to the rotor's drag torque (yaw authority L sin(alpha) + kappa cos(alpha)
 per newton instead of kappa). The site orientation is the cant: quat = qz(azimuth) qx(beta).
 
-Run: /usr/bin/python3 scripts/make_rigid_hex_models.py  (from the repository root)
+Run: .venv/bin/python scripts/make_rigid_hex_models.py  (from the repository root)
 """
 import math
 import os

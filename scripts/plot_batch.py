@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Summary figure of a dualhex batch or sweep: reads DIR/batch.csv (and DIR/batch.json
 for the swept parameter names, when present) and writes DIR/batch_summary.png with
 
@@ -8,12 +8,12 @@ for the swept parameter names, when present) and writes DIR/batch_summary.png wi
     pass/fail.
 
 Usage:
-    /usr/bin/python3 scripts/plot_batch.py DIR [--metric NAME] [--out FILE]
+    .venv/bin/python scripts/plot_batch.py DIR [--metric NAME] [--out FILE]
 
 The metric defaults to position_rms_m (any metric column of batch.csv works; metrics in
 metres are drawn in mm). The figure is 1320 px wide and 110 * (4 + 3.6 * ceil(P / 2)) px
 high for P swept parameters (440 px + 396 px per row of two parameter plots).
-Run it with /usr/bin/python3 (Debian's python3-matplotlib / python3-numpy).
+Run it with the project environment: .venv/bin/python (scripts/setup.sh installs matplotlib and numpy there).
 Exit status: 0 on success, 2 on a missing or malformed input (the message names the file
 and the column).
 """

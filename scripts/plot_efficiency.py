@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plot of docs/efficiency.md (issue 8): electrical power and endurance per task, each vehicle
 side by side, from the efficiency.json that build/apps/efficiency/dualhex-efficiency writes.
 
-usage: /usr/bin/python3 scripts/plot_efficiency.py [OUT_DIR/efficiency.json] [docs/images/efficiency.png]
+usage: .venv/bin/python scripts/plot_efficiency.py [OUT_DIR/efficiency.json] [docs/images/efficiency.png]
 """
 import json
 import os

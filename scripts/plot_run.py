@@ -1,12 +1,12 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plot one dualhex flight: reads OUTDIR/trace.csv (and OUTDIR/summary.json if
 present) and writes trajectory.png, position.png, attitude.png, frames.png and
 rotors.png.
 
 Usage:
-    /usr/bin/python3 scripts/plot_run.py OUTDIR [--out DIR]
+    .venv/bin/python scripts/plot_run.py OUTDIR [--out DIR]
 
-Run it with /usr/bin/python3 (Debian's python3-matplotlib / python3-numpy).
+Run it with the project environment: .venv/bin/python (scripts/setup.sh installs matplotlib and numpy there).
 Exit status: 0 on success, 2 on a missing or malformed input file.
 """
 

@@ -53,7 +53,7 @@ target_compile_definitions(cli_test PRIVATE DUALHEX_RENDER_BIN="$<TARGET_FILE:du
 add_dependencies(cli_test dualhex-render dualhex-sim)
 
 # The plot scripts on a short flight and a 3-run sweep: PNGs exist, are non-empty and have
-# the expected size (tests/plot_test.sh; needs Debian's python3-matplotlib).
+# the expected size (tests/plot_test.sh; the .venv/ interpreter with matplotlib).
 add_test(NAME plot_scripts COMMAND bash ${DUALHEX_SOURCE_DIR}/tests/plot_test.sh $<TARGET_FILE:dualhex-sim>)
 set_tests_properties(plot_scripts PROPERTIES TIMEOUT 180 LABELS plot)
 
@@ -73,3 +73,4 @@ dualhex_add_test(efficiency_test efficiency_test.cc)
 add_test(NAME bench_smoke COMMAND dualhex-bench --benchmark_min_time=0.01
          "--benchmark_filter=^BM_(BareStep|ClosedLoop|ControllerStep|LoadModel)")
 set_tests_properties(bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+add_subdirectory(python)

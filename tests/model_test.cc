@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "dualhex/plugin/engine_plugin.h"
 #include "test_util.h"
 
 namespace {
@@ -38,6 +40,18 @@ constexpr double kLimitDeg = 20.0;        // hinge range +/- 20 deg
 constexpr double kStandingHeight = 0.31;
 
 std::string ScenePath() { return SourcePath("models/scene.xml"); }
+
+// The models declare the engine plugin dualhex.vehicle; libdualhex_plugin registers it when
+// loaded, and calling it here makes sure this test links (and so loads) the library.
+const bool kPluginsRegistered = (dualhex::plugin::register_engine_plugins(), true);
+
+// Removes the text from `begin` up to and including `end` (both must be there).
+void Cut(std::string& xml, const std::string& begin, const std::string& end) {
+  const size_t a = xml.find(begin);
+  const size_t b = a == std::string::npos ? a : xml.find(end, a);
+  ASSERT_NE(b, std::string::npos) << begin << " ... " << end;
+  xml.erase(a, b + end.size() - a);
+}
 
 Mat3 Rx(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
 Mat3 Ry(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
@@ -234,9 +248,9 @@ TEST(DualhexModel, RotorActuators) {
     EXPECT_EQ(mj_name2id(m.get(), mjOBJ_ACTUATOR, name.c_str()), i) << name;
     EXPECT_EQ(m->actuator_trntype[i], mjTRN_SITE) << name;
     EXPECT_EQ(m->actuator_trnid[2 * i], mj_name2id(m.get(), mjOBJ_SITE, name.c_str())) << name;
-    EXPECT_EQ(m->actuator_dyntype[i], mjDYN_USER) << name;
-    EXPECT_EQ(m->actuator_gaintype[i], mjGAIN_USER) << name;
-    EXPECT_EQ(m->actuator_biastype[i], mjBIAS_NONE) << name;
+    EXPECT_EQ(m->actuator_plugin[i], 0) << name << ": an actuator of the plugin instance";
+    EXPECT_EQ(m->actuator_dyntype[i], mjDYN_NONE) << name;
+    EXPECT_EQ(m->actuator_actnum[i], 1) << name << ": the rotor speed";
     const mjtNum* gear = m->actuator_gear + 6 * i;
     EXPECT_EQ(gear[0], 0.0);
     EXPECT_EQ(gear[1], 0.0);
@@ -252,23 +266,19 @@ TEST(DualhexModel, RotorActuators) {
     EXPECT_TRUE(m->actuator_ctrllimited[i]);
     EXPECT_EQ(m->actuator_ctrlrange[2 * i], 0.0);
     EXPECT_EQ(m->actuator_ctrlrange[2 * i + 1], 1.0);
-    EXPECT_TRUE(m->actuator_actlimited[i]);
-    EXPECT_EQ(m->actuator_actrange[2 * i], 0.0);
-    EXPECT_EQ(m->actuator_actrange[2 * i + 1], 2600.0);
-    const mjtNum* dyn = m->actuator_dynprm + mjNDYN * i;
-    EXPECT_DOUBLE_EQ(dyn[0], 0.020);
-    EXPECT_DOUBLE_EQ(dyn[1], 0.030);
-    EXPECT_DOUBLE_EQ(dyn[2], 0.006);
-    // f_max = C_L w_max^2 = 2.6 N; 1e-12 relative: 16-digit C_L in the MJCF.
-    EXPECT_NEAR(m->actuator_gainprm[mjNGAIN * i] * 2600.0 * 2600.0, kFmax, 1e-12);
   }
-  EXPECT_EQ(m->nuserdata, 512);
-  const int inertia = mj_name2id(m.get(), mjOBJ_NUMERIC, "dualhex_rotor_inertia");
-  const int gyro = mj_name2id(m.get(), mjOBJ_NUMERIC, "dualhex_gyroscopic");
-  ASSERT_GE(inertia, 0);
-  ASSERT_GE(gyro, 0);
-  EXPECT_EQ(m->numeric_data[m->numeric_adr[inertia]], 4e-6);
-  EXPECT_EQ(m->numeric_data[m->numeric_adr[gyro]], 1.0);
+  // The rotor constants are the plugin instance's config (plugin/README.md).
+  ASSERT_EQ(m->nplugin, 1);
+  auto config = [&](const char* key) { return std::strtod(mj_getPluginConfig(m.get(), 0, key), nullptr); };
+  EXPECT_DOUBLE_EQ(config("omega_max"), 2600.0);
+  EXPECT_DOUBLE_EQ(config("tau_up"), 0.020);
+  EXPECT_DOUBLE_EQ(config("tau_down"), 0.030);
+  EXPECT_DOUBLE_EQ(config("tau_esc"), 0.006);
+  EXPECT_EQ(config("rotor_inertia"), 4e-6);
+  EXPECT_STREQ(mj_getPluginConfig(m.get(), 0, "gyroscopic"), "true");
+  EXPECT_STREQ(mj_getPluginConfig(m.get(), 0, "mode"), "internal");
+  // f_max = C_L w_max^2 = 2.6 N; 1e-12 relative: 16-digit C_L in the MJCF.
+  EXPECT_NEAR(config("thrust_coefficient") * 2600.0 * 2600.0, kFmax, 1e-12);
   for (const char* s : {"fuselage_gyro", "fuselage_accel", "top_gyro", "top_accel",
                         "bottom_gyro", "bottom_accel", "fuselage_pos", "fuselage_quat"}) {
     const int id = mj_name2id(m.get(), mjOBJ_SENSOR, s);
@@ -323,9 +333,13 @@ TEST(DualhexModel, HingeLimitsHoldAtMaximumRotorTorque) {
   const size_t at = xml.find(freejoint);
   ASSERT_NE(at, std::string::npos);
   xml.erase(at, freejoint.size());
+  // A mechanism test: no rotors, so neither the plugin (which needs the freejoint) nor its actuators.
+  Cut(xml, "<extension>", "</extension>");
+  Cut(xml, "<actuator>", "</actuator>");
   ModelPtr m = LoadModelFromString(xml, "dualhex_fixed.xml");
   ASSERT_NE(m, nullptr);
   ASSERT_EQ(m->nv, 4);  // four hinges, fuselage welded
+  ASSERT_EQ(m->nplugin, 0);
   m->opt.timestep = scene->opt.timestep;
   m->opt.integrator = scene->opt.integrator;
   m->opt.gravity[2] = scene->opt.gravity[2];
@@ -362,9 +376,13 @@ TEST(DualhexModel, HingeLimitsHoldAtMaximumRotorTorque) {
 }
 
 // ---------------------------------------------------------------------------------------
-// 6. Standing on the floor with the rotors off (no plugin: user dyn/gain return 0).
+// 6. Standing on the floor with the rotors off (external mode, ctrl = 0).
 TEST(DualhexModel, StandsOnItsFeet) {
-  ModelPtr m = LoadModel(ScenePath());
+  std::string vehicle = ReadSourceFile("models/dualhex.xml");
+  const std::string internal = "<config key=\"mode\" value=\"internal\"/>";
+  ASSERT_NE(vehicle.find(internal), std::string::npos);
+  vehicle.replace(vehicle.find(internal), internal.size(), "<config key=\"mode\" value=\"external\"/>");
+  ModelPtr m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", vehicle}});
   ASSERT_NE(m, nullptr);
   DataPtr d = MakeData(m.get());
   const int fus = Id(m.get(), mjOBJ_BODY, "fuselage");

@@ -9,7 +9,7 @@
 set -uo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-PY=/usr/bin/python3
+PY="$(dirname "$0")/../.venv/bin/python"
 fail() {
   echo "plot_test: FAIL: $*" >&2
   exit 1
@@ -20,7 +20,7 @@ fail() {
 }
 SIM="$1"
 [[ -x "$SIM" ]] || fail "$SIM: not an executable"
-"$PY" -c 'import matplotlib, numpy' 2>/dev/null || fail "$PY lacks matplotlib/numpy (python3-matplotlib, python3-numpy: scripts/setup.sh)"
+"$PY" -c 'import matplotlib, numpy' 2>/dev/null || fail "$PY lacks matplotlib/numpy (scripts/setup.sh installs them into .venv/)"
 
 T="$(mktemp -d /tmp/dualhex-plot.XXXXXX)" || fail "mktemp failed"
 trap 'rm -rf "$T"' EXIT

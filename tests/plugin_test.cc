@@ -1,4 +1,4 @@
-// Known-answer tests of the MuJoCo 2.2.2 plugin (plugin/): the rotor wrench against
+// Known-answer tests of the engine plugin dualhex.vehicle (plugin/): the rotor wrench against
 // DESIGN.md's exact composite wrench, momentum balance, hover, the signs, the motor/ESC
 // model, the gyroscopic and spin-up reactions, thread safety, determinism of copied
 // mjData, and the validation of bad models. Every tolerance states its reason.
@@ -54,34 +54,44 @@ constexpr double kDeg = kPi / 180.0;
 Mat3 ToMat3(const mjtNum* m9) { return Eigen::Map<const RowMat3>(m9); }
 Vec3 ToVec3(const mjtNum* v) { return Vec3(v[0], v[1], v[2]); }
 
-// A model with its plugin registered and one mjData. Members are destroyed in reverse
-// order: the data, then the registration, then the plugin, then the model.
+// A model and one mjData; the plugin object lives in the mjData (plugin_data).
 struct Sim {
   ModelPtr m;
-  std::unique_ptr<plugin::VehiclePlugin> p;
-  std::unique_ptr<plugin::Registration> reg;
   DataPtr d;
+  plugin::VehiclePlugin* p = nullptr;
   const plugin::VehicleModel& v() const { return p->vehicle(); }
 };
 
-// Loads `path` (or `xml` if given), lets `edit` change the compiled model before the
-// plugin reads it, creates and registers the plugin, makes the data.
-std::unique_ptr<Sim> MakeSim(const std::string& path, const std::function<void(mjModel*)>& edit = {}) {
-  auto s = std::make_unique<Sim>();
-  s->m = LoadModel(path);
-  if (!s->m) return nullptr;
-  if (edit) edit(s->m.get());
-  std::string error;
-  s->p = plugin::VehiclePlugin::create(s->m.get(), &error);
-  EXPECT_NE(s->p, nullptr) << error;
-  if (!s->p) return nullptr;
-  s->reg = std::make_unique<plugin::Registration>(s->m.get(), s->p.get());
-  s->d = MakeData(s->m.get());
-  s->p->init_data(s->d.get());
-  return s;
+using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;  // (key, value)
+
+// models/dualhex.xml with some <config> values replaced (each key must exist there).
+std::string VehicleXmlWith(const ConfigOverrides& config) {
+  std::string xml = ReadSourceFile("models/dualhex.xml");
+  for (const auto& [key, value] : config) {
+    const std::string tag = "<config key=\"" + key + "\" value=\"";
+    const size_t at = xml.find(tag);
+    EXPECT_NE(at, std::string::npos) << "no config key " << key << " in models/dualhex.xml";
+    if (at == std::string::npos) continue;
+    const size_t from = at + tag.size();
+    xml.replace(from, xml.find('"', from) - from, value);
+  }
+  return xml;
 }
 
-std::string ScenePath() { return SourcePath("models/scene.xml"); }
+// Loads models/scene.xml with the vehicle's config overridden (default: external mode, so
+// the tests drive d->ctrl), lets `edit` change the compiled model, makes the data.
+std::unique_ptr<Sim> MakeSim(const std::function<void(mjModel*)>& edit = {},
+                             ConfigOverrides config = {{"mode", "external"}}) {
+  auto s = std::make_unique<Sim>();
+  s->m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", VehicleXmlWith(config)}});
+  if (!s->m) return nullptr;
+  if (edit) edit(s->m.get());
+  s->d = MakeData(s->m.get());
+  s->p = plugin::VehiclePlugin::of(s->m.get(), s->d.get());
+  EXPECT_NE(s->p, nullptr);
+  if (!s->p) return nullptr;
+  return s;
+}
 
 void SetRotorSpeeds(Sim& s, const Rotors& w) {
   for (int i = 0; i < 6; ++i) s.d->act[s.v().rotor_ids[i].act_adr] = w[i];
@@ -116,10 +126,10 @@ Vec3 ComAcceleration(const Sim& s) {
 
 double TotalMass(const Sim& s) { return s.m->body_subtreemass[s.v().fuselage_body]; }
 
-// Thrust of rotor i at speed w as the model defines it: C_L (actuator gainprm[0]) w^2.
+// Thrust of rotor i at speed w as the model defines it: C_L (config thrust_coefficient) w^2.
 Rotors Thrusts(const Sim& s, const Rotors& w) {
   Rotors f;
-  for (int i = 0; i < 6; ++i) f[i] = s.m->actuator_gainprm[mjNGAIN * s.v().rotor_ids[i].actuator] * w[i] * w[i];
+  for (int i = 0; i < 6; ++i) f[i] = s.v().rotors[i].C_L * w[i] * w[i];
   return f;
 }
 
@@ -164,9 +174,10 @@ struct WrenchCase {
 };
 
 TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
-  auto s = MakeSim(ScenePath(), [](mjModel* m) { m->opt.gravity[0] = m->opt.gravity[1] = m->opt.gravity[2] = 0; });
+  // gyroscopic off: isolate thrust + drag.
+  auto s = MakeSim([](mjModel* m) { m->opt.gravity[0] = m->opt.gravity[1] = m->opt.gravity[2] = 0; },
+                   {{"mode", "external"}, {"gyroscopic", "false"}});
   ASSERT_NE(s, nullptr);
-  s->p->mutable_vehicle().gyroscopic = false;  // isolate thrust + drag
   const control::VehicleParams params = plugin::controller_params_from_model(s->m.get(), s->v());
   const Eigen::Quaterniond tilted(Eigen::AngleAxisd(0.7, Vec3(0.3, -0.5, 0.8).normalized()));
   const std::vector<WrenchCase> cases = {
@@ -180,8 +191,7 @@ TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
     const WrenchCase& c = cases[k];
     SCOPED_TRACE("case " + std::to_string(k));
     mj_resetData(s->m.get(), s->d.get());
-    s->p->init_data(s->d.get());
-    SetFuselagePose(*s, Vec3(0.4, -0.3, 2.0), c.q_WB);
+      SetFuselagePose(*s, Vec3(0.4, -0.3, 2.0), c.q_WB);
     const std::array<double, 4> tilt = {c.tilt_deg[0] * kDeg, c.tilt_deg[1] * kDeg, c.tilt_deg[2] * kDeg,
                                         c.tilt_deg[3] * kDeg};
     SetTilts(*s, tilt);
@@ -200,7 +210,7 @@ TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
     const Vec3 origin = ToVec3(s->d->xpos + 3 * s->v().fuselage_body);
     EXPECT_LE((com - origin).norm(), 1e-12);
 
-    // Thrust = C_L w^2 exactly (gain C_L w times activation w): 1e-14 relative, round-off.
+    // Thrust = C_L w^2 exactly: 1e-14 relative, round-off.
     const Rotors f = Thrusts(*s, c.w);
     for (int i = 0; i < 6; ++i)
       EXPECT_NEAR(s->d->actuator_force[s->v().rotor_ids[i].actuator], f[i], 1e-14 * f[i]) << "rotor " << i + 1;
@@ -213,7 +223,7 @@ TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
     ExpectNear(R_WB.transpose() * sites.force, expected.force_B, 1e-9, 1e-12, "force from sites");
     ExpectNear(R_WB.transpose() * sites.moment, expected.torque_B, 1e-9, 1e-12, "moment from sites");
 
-    // View 2: MuJoCo's generalized actuator force on the free joint. In 2.2.2 the three
+    // View 2: MuJoCo's generalized actuator force on the free joint. The three
     // translational dofs are world axes, so qfrc_actuator[0..2] is the world force; the
     // three rotational dofs are the fuselage's local axes, so qfrc_actuator[3..5] is the
     // moment about the joint anchor (the fuselage origin = composite CoM) in B.
@@ -238,7 +248,6 @@ TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
   // Equal thrusts within each frame at zero tilt: the frames' own moments vanish and the
   // whole moment is eq. (7): (0, 0, kappa (T_b - T_t)). 1e-12 absolute, round-off.
   mj_resetData(s->m.get(), s->d.get());
-  s->p->init_data(s->d.get());
   const Rotors w = {1700, 1700, 1700, 2300, 2300, 2300};
   SetRotorSpeeds(*s, w);
   mj_forward(s->m.get(), s->d.get());
@@ -254,7 +263,7 @@ TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
 // 2. Momentum balance in free flight: m a_com = F_t + F_b + m g.
 
 TEST(PluginDynamics, MomentumBalanceInFreeFlight) {
-  auto s = MakeSim(ScenePath());
+  auto s = MakeSim();
   ASSERT_NE(s, nullptr);
   ASSERT_DOUBLE_EQ(s->m->opt.gravity[2], -9.8);
   const Vec3 g = ToVec3(s->m->opt.gravity);
@@ -270,8 +279,7 @@ TEST(PluginDynamics, MomentumBalanceInFreeFlight) {
     const WrenchCase& c = cases[k];
     SCOPED_TRACE("case " + std::to_string(k));
     mj_resetData(s->m.get(), s->d.get());
-    s->p->init_data(s->d.get());
-    SetFuselagePose(*s, Vec3(0, 0, 2.0), c.q_WB);  // 2 m up: no contact
+      SetFuselagePose(*s, Vec3(0, 0, 2.0), c.q_WB);  // 2 m up: no contact
     const std::array<double, 4> tilt = {c.tilt_deg[0] * kDeg, c.tilt_deg[1] * kDeg, c.tilt_deg[2] * kDeg,
                                         c.tilt_deg[3] * kDeg};
     SetTilts(*s, tilt);
@@ -295,7 +303,7 @@ TEST(PluginDynamics, MomentumBalanceInFreeFlight) {
 // 3. Hover: six equal rotors at sqrt(m g / 6 / C_L), zero tilt.
 
 TEST(PluginDynamics, HoverAtEqualRotorSpeeds) {
-  auto s = MakeSim(ScenePath());
+  auto s = MakeSim();
   ASSERT_NE(s, nullptr);
   const double M = TotalMass(*s), g = 9.8;
   const double C_L = s->v().rotors[0].C_L;
@@ -322,14 +330,13 @@ TEST(PluginDynamics, HoverAtEqualRotorSpeeds) {
 // 4. Signs.
 
 TEST(PluginDynamics, Signs) {
-  auto s = MakeSim(ScenePath());
+  auto s = MakeSim();
   ASSERT_NE(s, nullptr);
   const double M = TotalMass(*s), g = 9.8, C_L = s->v().rotors[0].C_L;
   const double w = std::sqrt(M * g / 6.0 / C_L);
   auto setup = [&](const Rotors& ws, const std::array<double, 4>& tilt) {
     mj_resetData(s->m.get(), s->d.get());
-    s->p->init_data(s->d.get());
-    SetFuselagePose(*s, Vec3(0, 0, 1.0), Eigen::Quaterniond::Identity());
+      SetFuselagePose(*s, Vec3(0, 0, 1.0), Eigen::Quaterniond::Identity());
     SetTilts(*s, tilt);
     SetRotorSpeeds(*s, ws);
     SetHoldingCommands(*s, ws);
@@ -368,7 +375,6 @@ TEST(PluginDynamics, Signs) {
 // returns rotor 1's speed after each step (index 0 = w0 at t = 0).
 std::vector<double> StepResponse(Sim& s, double w0, double u, int steps) {
   mj_resetData(s.m.get(), s.d.get());
-  s.p->init_data(s.d.get());
   SetFuselagePose(s, Vec3(0, 0, 2.0), Eigen::Quaterniond::Identity());
   const Rotors ws = {w0, w0, w0, w0, w0, w0};
   SetRotorSpeeds(s, ws);
@@ -393,11 +399,12 @@ double CrossingTime(const std::vector<double>& w, double level, double dt) {
 
 TEST(PluginRotor, OpenLoopStepResponse) {
   constexpr double dt = 1e-4;
-  auto s = MakeSim(ScenePath(), [](mjModel* m) {
-    m->opt.timestep = dt;
-    m->opt.gravity[2] = 0;
-    for (int a = 0; a < m->nu; ++a) m->actuator_dynprm[mjNDYN * a + 2] = 0.0;  // open loop
-  });
+  auto s = MakeSim(
+      [](mjModel* m) {
+        m->opt.timestep = dt;
+        m->opt.gravity[2] = 0;
+      },
+      {{"mode", "external"}, {"tau_esc", "0"}});  // open loop
   ASSERT_NE(s, nullptr);
   const plugin::RotorParams r = s->v().rotors[0];
   ASSERT_EQ(r.tau_closed_loop_s, 0.0);
@@ -418,7 +425,7 @@ TEST(PluginRotor, OpenLoopStepResponse) {
 
 TEST(PluginRotor, ClosedLoopEscStepResponse) {
   constexpr double dt = 1e-4;
-  auto s = MakeSim(ScenePath(), [](mjModel* m) {
+  auto s = MakeSim([](mjModel* m) {
     m->opt.timestep = dt;
     m->opt.gravity[2] = 0;
   });
@@ -481,9 +488,12 @@ std::vector<double> ExpectedReactionForce(const Sim& s, const Rotors& w, const R
 }
 
 TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
-  auto s = MakeSim(ScenePath(), [](mjModel* m) { m->opt.gravity[2] = 0; });
+  auto s = MakeSim([](mjModel* m) { m->opt.gravity[2] = 0; });
+  auto off_sim = MakeSim([](mjModel* m) { m->opt.gravity[2] = 0; }, {{"mode", "external"}, {"gyroscopic", "false"}});
   ASSERT_NE(s, nullptr);
-  ASSERT_TRUE(s->v().gyroscopic);
+  ASSERT_NE(off_sim, nullptr);
+  ASSERT_TRUE(s->p->rotors().config().gyroscopic);
+  ASSERT_FALSE(off_sim->p->rotors().config().gyroscopic);
   ASSERT_EQ(s->v().rotor_inertia_kgm2, 4e-6);
   const Rotors w = {1700, 1900, 2100, 1600, 2000, 2300};
   Rotors hold, full;
@@ -504,8 +514,7 @@ TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     mj_resetData(s->m.get(), s->d.get());
-    s->p->init_data(s->d.get());
-    SetFuselagePose(*s, Vec3(0, 0, 2), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vec3(0.2, 1, 0.3).normalized())));
+      SetFuselagePose(*s, Vec3(0, 0, 2), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vec3(0.2, 1, 0.3).normalized())));
     SetTilts(*s, {c.tilt_deg[0] * kDeg, c.tilt_deg[1] * kDeg, c.tilt_deg[2] * kDeg, c.tilt_deg[3] * kDeg});
     for (int k = 0; k < 3; ++k) s->d->qvel[s->v().root_dof + 3 + k] = c.rates[k];
     s->d->qvel[s->v().top.roll_dof] = c.rates[3];
@@ -514,10 +523,16 @@ TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
     SetRotorSpeeds(*s, w);
     for (int i = 0; i < 6; ++i) s->d->ctrl[s->v().rotor_ids[i].actuator] = c.u[i];
 
-    s->p->mutable_vehicle().gyroscopic = false;
-    mj_forward(s->m.get(), s->d.get());
-    const std::vector<double> off(s->d->qfrc_passive, s->d->qfrc_passive + s->m->nv);
-    s->p->mutable_vehicle().gyroscopic = true;
+    // The same state in the twin model without the reactions.
+    mj_resetData(off_sim->m.get(), off_sim->d.get());
+    mj_setState(off_sim->m.get(), off_sim->d.get(), [&] {
+      static std::vector<mjtNum> st;
+      st.resize(mj_stateSize(s->m.get(), mjSTATE_FULLPHYSICS | mjSTATE_CTRL));
+      mj_getState(s->m.get(), s->d.get(), st.data(), mjSTATE_FULLPHYSICS | mjSTATE_CTRL);
+      return st.data();
+    }(), mjSTATE_FULLPHYSICS | mjSTATE_CTRL);
+    mj_forward(off_sim->m.get(), off_sim->d.get());
+    const std::vector<double> off(off_sim->d->qfrc_passive, off_sim->d->qfrc_passive + s->m->nv);
     mj_forward(s->m.get(), s->d.get());
     // The spin-up rate the plugin uses is the one MuJoCo integrates (act_dot), exactly.
     for (int i = 0; i < 6; ++i)
@@ -531,17 +546,19 @@ TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
     EXPECT_LE((got - exp).norm(), 1e-9 * exp.norm()) << "got " << got.transpose() << "\nexpected " << exp.transpose();
     ExpectNoWarnings(s->d.get());
   }
-  s->p->mutable_vehicle().gyroscopic = true;
 }
 
 // ---------------------------------------------------------------------------------------
-// 7. Two models in two threads give bitwise the results of running them one after the other.
+// 7. Two models in two threads give bitwise the results of running them one after the other,
+//    and so do two mjData of one const model flying different references.
 
 struct Trace {
   std::vector<double> qpos, qvel, act;
 };
 
 std::shared_ptr<const control::Controller> MakeController(const Sim& s) {
+  // Nominal parameters from a fresh mjData of the model (the plugin's own default controller
+  // is built the same way).
   return std::make_shared<const control::Controller>(plugin::controller_params_from_model(s.m.get(), s.v()),
                                                      control::ControllerSettings{});
 }
@@ -549,7 +566,6 @@ std::shared_ptr<const control::Controller> MakeController(const Sim& s) {
 // Starts hovering at (0, 0, z) with rotors at the hover speed of the model's C_L.
 void StartHovering(Sim& s, double z, const std::array<double, 4>& tilt = {0, 0, 0, 0}) {
   mj_resetData(s.m.get(), s.d.get());
-  s.p->init_data(s.d.get());
   SetFuselagePose(s, Vec3(0, 0, z), Eigen::Quaterniond::Identity());
   SetTilts(s, tilt);
   Rotors w;
@@ -572,18 +588,18 @@ bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 TEST(PluginThreads, TwoModelsInTwoThreadsMatchSequentialRuns) {
-  auto a = MakeSim(ScenePath());
-  auto b = MakeSim(ScenePath(), [](mjModel* m) {
-    for (int k = 0; k < m->nu; ++k) m->actuator_gainprm[mjNGAIN * k] *= 1.1;  // C_L + 10 %
-  });
+  auto a = MakeSim();
+  auto b = MakeSim({}, {{"mode", "external"}, {"thrust_coefficient", "4.230769230769231e-7"}});  // C_L + 10 %
   ASSERT_NE(a, nullptr);
   ASSERT_NE(b, nullptr);
   ASSERT_NE(a->v().rotors[0].C_L, b->v().rotors[0].C_L);
   control::ReferenceSpec ra, rb;
   ra.setpoint_W = Vec3(0, 0, 1.0);
   rb.setpoint_W = Vec3(0.3, -0.2, 1.2);
-  a->p->set_controller(MakeController(*a), ra);
-  b->p->set_controller(MakeController(*b), rb);
+  a->p->set_controller(MakeController(*a));
+  a->p->set_reference(ra);
+  b->p->set_controller(MakeController(*b));
+  b->p->set_reference(rb);
   const std::array<double, 4> tilt_b = {3 * kDeg, -2 * kDeg, 0, 4 * kDeg};
 
   StartHovering(*a, 1.0);
@@ -624,18 +640,19 @@ bool SameState(const mjModel* m, const mjData* x, const mjData* y, std::string* 
   if (!same(x->qpos, y->qpos, m->nq)) *what += " qpos";
   if (!same(x->qvel, y->qvel, m->nv)) *what += " qvel";
   if (!same(x->act, y->act, m->na)) *what += " act";
-  if (!same(x->userdata, y->userdata, m->nuserdata)) *what += " userdata";
+  if (!same(x->plugin_state, y->plugin_state, m->npluginstate)) *what += " plugin_state";
   if (!same(x->ctrl, y->ctrl, m->nu)) *what += " ctrl";
   if (x->time != y->time) *what += " time";
   return what->empty();
 }
 
 TEST(PluginDeterminism, CopiedDataContinuesBitIdentically) {
-  auto s = MakeSim(ScenePath());
+  auto s = MakeSim();
   ASSERT_NE(s, nullptr);
   control::ReferenceSpec ref;
   ref.setpoint_W = Vec3(0, 0, 1.0);
-  s->p->set_controller(MakeController(*s), ref);
+  s->p->set_controller(MakeController(*s));
+  s->p->set_reference(ref);
   StartHovering(*s, 1.0);
   for (int n = 0; n < 500; ++n) mj_step(s->m.get(), s->d.get());
   DataPtr copy(mj_copyData(nullptr, s->m.get(), s->d.get()));
@@ -650,15 +667,102 @@ TEST(PluginDeterminism, CopiedDataContinuesBitIdentically) {
   ExpectNoWarnings(copy.get());
 }
 
+// The internal-mode model as shipped (the plugin's own controller following the mocap
+// reference), flown 0.5 s up toward a raised reference.
+std::unique_ptr<Sim> InternalSimInFlight() {
+  auto s = MakeSim({}, {});
+  if (!s) return nullptr;
+  const int k = s->v().mocap_reference;
+  EXPECT_GE(k, 0);
+  s->d->mocap_pos[3 * k + 2] = 1.0;
+  for (int n = 0; n < 500; ++n) mj_step(s->m.get(), s->d.get());
+  return s;
+}
+
+// FULLPHYSICS carries plugin_state: a fresh mjData given the state continues bit for bit.
+// (The mocap reference is not physics state: it is copied as MOCAP_POS/QUAT too.)
+TEST(PluginDeterminism, GetStateSetStateIntoFreshDataContinuesBitIdentically) {
+  auto s = InternalSimInFlight();
+  ASSERT_NE(s, nullptr);
+  const int spec = mjSTATE_FULLPHYSICS | mjSTATE_MOCAP_POS | mjSTATE_MOCAP_QUAT;
+  std::vector<mjtNum> state(mj_stateSize(s->m.get(), spec));
+  mj_getState(s->m.get(), s->d.get(), state.data(), spec);
+  DataPtr fresh = MakeData(s->m.get());
+  mj_setState(s->m.get(), fresh.get(), state.data(), spec);
+  for (int n = 0; n < 1000; ++n) {
+    mj_step(s->m.get(), s->d.get());
+    mj_step(s->m.get(), fresh.get());
+  }
+  std::string what;
+  EXPECT_TRUE(SameState(s->m.get(), s->d.get(), fresh.get(), &what)) << "differs in" << what;
+  EXPECT_GT(s->d->qpos[s->v().root_qpos + 2], 0.5);  // it took off
+}
+
+// mj_resetData runs the plugin's reset: the flight after it is the flight of a fresh mjData.
+TEST(PluginDeterminism, ResetDataGivesTheFlightOfAFreshData) {
+  auto s = InternalSimInFlight();
+  ASSERT_NE(s, nullptr);
+  mj_resetData(s->m.get(), s->d.get());
+  DataPtr fresh = MakeData(s->m.get());
+  const int k = s->v().mocap_reference;
+  s->d->mocap_pos[3 * k + 2] = fresh->mocap_pos[3 * k + 2] = 1.0;
+  for (int n = 0; n < 1000; ++n) {
+    mj_step(s->m.get(), s->d.get());
+    mj_step(s->m.get(), fresh.get());
+  }
+  std::string what;
+  EXPECT_TRUE(SameState(s->m.get(), s->d.get(), fresh.get(), &what)) << "differs in" << what;
+}
+
+// One const mjModel, two mjData in two threads following different mocap references: the
+// same bits as the two flights one after the other (plugin objects are per mjData).
+TEST(PluginThreads, OneModelTwoDataDifferentReferencesInTwoThreads) {
+  auto s = MakeSim({}, {});
+  ASSERT_NE(s, nullptr);
+  const mjModel* m = s->m.get();
+  const int k = s->v().mocap_reference;
+  auto fly = [&](mjData* d, double x, double z) {
+    d->mocap_pos[3 * k] = x;
+    d->mocap_pos[3 * k + 2] = z;
+    for (int n = 0; n < 2000; ++n) mj_step(m, d);
+  };
+  DataPtr a = MakeData(m), b = MakeData(m), pa = MakeData(m), pb = MakeData(m);
+  fly(a.get(), 0.0, 1.0);
+  fly(b.get(), 0.4, 0.8);
+  std::thread ta([&] { fly(pa.get(), 0.0, 1.0); });
+  std::thread tb([&] { fly(pb.get(), 0.4, 0.8); });
+  ta.join();
+  tb.join();
+  std::string what;
+  EXPECT_FALSE(SameState(m, a.get(), b.get(), &what));  // the two flights really differ
+  EXPECT_TRUE(SameState(m, a.get(), pa.get(), &what)) << "differs in" << what;
+  EXPECT_TRUE(SameState(m, b.get(), pb.get(), &what)) << "differs in" << what;
+}
+
+// The plugin installs no process-global MuJoCo callback (loading and stepping done above
+// and here): every mjcb_ pointer stays null.
+TEST(PluginGlobals, NoMujocoCallbackIsInstalled) {
+  auto s = InternalSimInFlight();
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(mjcb_passive, nullptr);
+  EXPECT_EQ(mjcb_control, nullptr);
+  EXPECT_EQ(mjcb_act_dyn, nullptr);
+  EXPECT_EQ(mjcb_act_gain, nullptr);
+  EXPECT_EQ(mjcb_act_bias, nullptr);
+  EXPECT_EQ(mjcb_sensor, nullptr);
+  EXPECT_EQ(mjcb_time, nullptr);
+  EXPECT_EQ(mjcb_contactfilter, nullptr);
+}
+
 // The controller schedules its loops by d->time, so mj_forward at an instant that was
 // already computed must not change what the next mj_step does (DESIGN.md, "MuJoCo here").
 void CheckExtraForwardCallsChangeNothing(bool gyroscopic) {
-  auto s = MakeSim(ScenePath());
+  auto s = MakeSim({}, {{"mode", "external"}, {"gyroscopic", gyroscopic ? "true" : "false"}});
   ASSERT_NE(s, nullptr);
-  s->p->mutable_vehicle().gyroscopic = gyroscopic;
   control::ReferenceSpec ref;
   ref.setpoint_W = Vec3(0.2, 0.1, 1.1);
-  s->p->set_controller(MakeController(*s), ref);
+  s->p->set_controller(MakeController(*s));
+  s->p->set_reference(ref);
   StartHovering(*s, 1.0);
   for (int n = 0; n < 300; ++n) mj_step(s->m.get(), s->d.get());
 
@@ -699,29 +803,23 @@ void CheckExtraForwardCallsChangeNothing(bool gyroscopic) {
   ExpectNoWarnings(s->d.get());
 }
 
-// The model as shipped (gyroscopic and spin-up reactions on).
-//
-// KNOWN PLUGIN BUG (fails): MuJoCo 2.2.2 runs mjcb_passive (inside mj_fwdVelocity) before
-// mjcb_control. VehiclePlugin::passive (plugin/src/vehicle_plugin.cc) computes the spin-up
-// reaction from rotor_acceleration(w, d->ctrl), i.e. from the command the PREVIOUS
-// mj_forward's control left in d->ctrl. A plain mj_step therefore uses the command of the
-// previous instant, but after an extra mj_forward at the same instant d->ctrl already holds
-// this instant's command, and the following mj_step applies a different qfrc_passive.
+// The model as shipped (gyroscopic and spin-up reactions on): the controller runs at the
+// start of the PASSIVE compute, so the spin-up reaction uses this instant's command.
 TEST(PluginDeterminism, ExtraForwardCallsChangeNothing) { CheckExtraForwardCallsChangeNothing(true); }
 
-// Diagnosis of the failure above: with the reaction torques off the same check passes, so
-// the controller's time scheduling is sound and the spin-up term is the cause.
+// And with the reaction torques off.
 TEST(PluginDeterminism, ExtraForwardCallsChangeNothingWithoutReactionTorques) {
   CheckExtraForwardCallsChangeNothing(false);
 }
 
 // ---------------------------------------------------------------------------------------
-// 9. Bad configurations: create() returns null with a message naming the field.
+// 9. Bad configurations: mj_loadXML fails, and the plugin's warning names the field.
 
 struct BadCase {
   const char* name;
   std::vector<std::pair<std::string, std::string>> edits;  // (find, replace), each must match
   const char* expected;                                    // substring of the message
+  std::vector<std::pair<std::string, std::string>> scene_edits = {};  // edits of scene.xml
 };
 
 std::string Replace(std::string text, const std::string& from, const std::string& to, bool* ok) {
@@ -733,40 +831,77 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text.replace(at, from.size(), to);
 }
 
+// Warnings are expected here: collect them instead of failing (test_util's handler fails).
+// MuJoCo 4 sends mju_warning to the log handler (mju_setLogHandler), not mju_user_warning.
+std::vector<std::string>* g_warnings = nullptr;
+void CollectWarning(const mjLogMessage* msg) {
+  if (msg->level == mjLOG_WARNING) g_warnings->emplace_back(msg->subject);
+}
+
+// Loads the scene with the edited vehicle; returns "" if it loaded, else the compiler's
+// error followed by the warnings MuJoCo reported.
+std::string LoadError(const std::string& vehicle_xml, const std::string& scene) {
+  std::vector<std::string> warnings;
+  g_warnings = &warnings;
+  const mjfLogHandler previous = mju_setLogHandler(CollectWarning);
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  mj_addBufferVFS(vfs.get(), "scene.xml", scene.data(), static_cast<int>(scene.size()));
+  mj_addBufferVFS(vfs.get(), "dualhex.xml", vehicle_xml.data(), static_cast<int>(vehicle_xml.size()));
+  char error[2000] = "";
+  mjModel* m = mj_loadXML("scene.xml", vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  mju_setLogHandler(previous);
+  g_warnings = nullptr;
+  if (m) {
+    mj_deleteModel(m);
+    return "";
+  }
+  std::string out = error;
+  for (const std::string& w : warnings) out += " | " + w;
+  return out.empty() ? "(no message)" : out;
+}
+
 TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
   const std::string xml = ReadSourceFile("models/dualhex.xml");
   ASSERT_FALSE(xml.empty());
   const std::string rotor6 =
-      "    <general name=\"rotor6\" class=\"dualhex\" site=\"rotor6\" gear=\"0 0 1 0 0 0.016\"/>\n";
+      "    <plugin name=\"rotor6\" instance=\"dualhex\" site=\"rotor6\" gear=\"0 0 1 0 0 0.016\" actdim=\"1\" "
+      "ctrllimited=\"true\" ctrlrange=\"0 1\"/>\n";
   const std::string roll = "        <joint name=\"top_roll\" type=\"hinge\" axis=\"1 0 0\"/>\n";
   const std::string pitch = "        <joint name=\"top_pitch\" type=\"hinge\" axis=\"0 1 0\"/>\n";
+  auto config = [](const char* key, const char* from, const char* to) {
+    return std::pair<std::string, std::string>{std::string("key=\"") + key + "\" value=\"" + from + "\"",
+                                               std::string("key=\"") + key + "\" value=\"" + to + "\""};
+  };
   const std::vector<BadCase> cases = {
-      {"negative spin-up time constant", {{"dynprm=\"0.020 0.030 0.006\"", "dynprm=\"-0.020 0.030 0.006\""}}, "dynprm[0]"},
-      {"negative spin-down time constant", {{"dynprm=\"0.020 0.030 0.006\"", "dynprm=\"0.020 -0.030 0.006\""}}, "dynprm[1]"},
-      {"negative ESC time constant", {{"dynprm=\"0.020 0.030 0.006\"", "dynprm=\"0.020 0.030 -0.006\""}}, "dynprm[2]"},
+      {"negative spin-up time constant", {config("tau_up", "0.020", "-0.020")}, "'tau_up' = -0.020 is out of range; allowed: (0, 1] s"},
+      {"negative spin-down time constant", {config("tau_down", "0.030", "-0.030")}, "'tau_down'"},
+      {"negative ESC time constant", {config("tau_esc", "0.006", "-0.006")}, "'tau_esc'"},
+      {"thrust coefficient zero", {config("thrust_coefficient", "3.846153846153846e-7", "0")}, "'thrust_coefficient'"},
+      {"thrust coefficient not a number", {config("thrust_coefficient", "3.846153846153846e-7", "fast")}, "is not a number"},
+      {"omega_max beyond 1e5", {config("omega_max", "2600", "2e5")}, "'omega_max'"},
+      {"rotor inertia negative", {config("rotor_inertia", "4e-6", "-4e-6")}, "'rotor_inertia'"},
+      {"gyroscopic = 2", {config("gyroscopic", "true", "2")}, "'gyroscopic'"},
+      {"mode unknown", {config("mode", "internal", "autopilot")}, "allowed: internal, external"},
+      {"frame rate zero", {config("frame_rate", "1000", "0")}, "'frame_rate'"},
+      {"unknown config key", {config("tau_esc", "0.006", "0.006\"/><config key=\"tau_escc\" value=\"1")}, "tau_escc"},
       {"rotor site renamed",
        {{"<site name=\"rotor3\"", "<site name=\"rotorX\""}, {"site=\"rotor3\"", "site=\"rotorX\""}},
        "site 'rotor3'"},
-      {"missing actuator", {{rotor6, ""}}, "actuator 'rotor6'"},
+      {"missing actuator", {{rotor6, ""}}, "actuator"},
       {"wrong gear sign on a top rotor", {{"site=\"rotor2\" gear=\"0 0 1 0 0 -0.016\"", "site=\"rotor2\" gear=\"0 0 1 0 0 0.016\""}}, "gear[5]"},
       {"wrong gear sign on a bottom rotor", {{"site=\"rotor5\" gear=\"0 0 1 0 0 0.016\"", "site=\"rotor5\" gear=\"0 0 1 0 0 -0.016\""}}, "gear[5]"},
       {"thrust not along the site z", {{"site=\"rotor1\" gear=\"0 0 1 0 0 -0.016\"", "site=\"rotor1\" gear=\"1 0 0 0 0 -0.016\""}}, "gear must be"},
-      {"gainprm zero", {{"gainprm=\"3.846153846153846e-7\"", "gainprm=\"0\""}}, "gainprm[0]"},
-      {"actrange not limited", {{"actlimited=\"true\"", "actlimited=\"false\""}}, "actrange"},
-      {"actrange not from zero", {{"actrange=\"0 2600\"", "actrange=\"100 2600\""}}, "actrange"},
       {"ctrlrange not 0..1", {{"ctrlrange=\"0 1\"", "ctrlrange=\"0 2\""}}, "ctrlrange"},
-      {"dyntype filter", {{"dyntype=\"user\"", "dyntype=\"filter\""}}, "dyntype"},
+      {"no rotor speed state", {{"site=\"rotor4\" gear=\"0 0 1 0 0 0.016\" actdim=\"1\"", "site=\"rotor4\" gear=\"0 0 1 0 0 0.016\" actdim=\"0\""}}, "actdim"},
       {"joint order swapped", {{roll + pitch, pitch + roll}}, "hinge number"},
       {"roll axis wrong", {{"name=\"bottom_roll\" type=\"hinge\" axis=\"1 0 0\"", "name=\"bottom_roll\" type=\"hinge\" axis=\"0 0 1\""}}, "axis"},
       {"joint unlimited", {{"<joint limited=\"true\"", "<joint limited=\"false\""}}, "limited"},
       {"joint range beyond 90 deg", {{"range=\"-20 20\"", "range=\"-95 95\""}}, "range"},
-      {"rotor inertia negative", {{"data=\"4e-6\"", "data=\"-4e-6\""}}, "dualhex_rotor_inertia"},
-      {"gyroscopic = 2", {{"name=\"dualhex_gyroscopic\" data=\"1\"", "name=\"dualhex_gyroscopic\" data=\"2\""}}, "dualhex_gyroscopic"},
-      {"gyroscopic = 0.5", {{"name=\"dualhex_gyroscopic\" data=\"1\"", "name=\"dualhex_gyroscopic\" data=\"0.5\""}}, "dualhex_gyroscopic"},
-      {"numeric of size 2", {{"data=\"4e-6\"", "data=\"4e-6 1\""}}, "size must be 1"},
-      {"nuserdata too small", {{"nuserdata=\"512\"", "nuserdata=\"8\""}}, "nuserdata"},
       {"body top_frame renamed", {{"name=\"top_frame\"", "name=\"upper_frame\""}}, "top_frame"},
-      {"body fuselage renamed", {{"name=\"fuselage\" childclass", "name=\"hull\" childclass"}}, "fuselage"},
+      {"body fuselage renamed", {{"name=\"fuselage\" childclass", "name=\"hull\" childclass"}}, "fuselage",
+       {{"target=\"fuselage\"", "target=\"hull\""}, {"target=\"fuselage\"", "target=\"hull\""}}},
   };
   ASSERT_GE(cases.size(), 12u);
   for (const BadCase& c : cases) {
@@ -775,20 +910,17 @@ TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
     std::string edited = xml;
     for (const auto& [from, to] : c.edits) edited = Replace(edited, from, to, &ok);
     ASSERT_TRUE(ok) << "an edit did not match models/dualhex.xml";
-    ModelPtr m = LoadModelFromString(edited, "dualhex_bad.xml");
-    ASSERT_NE(m, nullptr) << "the edited model must still compile";
+    std::string scene = ReadSourceFile("models/scene.xml");
+    for (const auto& [from, to] : c.scene_edits) scene = Replace(scene, from, to, &ok);
+    ASSERT_TRUE(ok) << "a scene edit did not match models/scene.xml";
     std::string error;
-    std::unique_ptr<plugin::VehiclePlugin> p;
-    EXPECT_NO_THROW(p = plugin::VehiclePlugin::create(m.get(), &error));
-    EXPECT_EQ(p, nullptr);
+    EXPECT_NO_THROW(error = LoadError(edited, scene));
+    EXPECT_NE(error, "") << "the bad model loaded";
     EXPECT_NE(error.find(c.expected), std::string::npos) << "message: " << error;
     std::cout << "[ rejected ] " << c.name << ": " << error << "\n";
   }
   // The unedited model is accepted (the table tests the edits, not a broken base).
-  ModelPtr good = LoadModelFromString(xml, "dualhex_good.xml");
-  ASSERT_NE(good, nullptr);
-  std::string error;
-  EXPECT_NE(plugin::VehiclePlugin::create(good.get(), &error), nullptr) << error;
+  EXPECT_EQ(LoadError(xml, ReadSourceFile("models/scene.xml")), "");
 }
 
 }  // namespace

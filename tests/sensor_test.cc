@@ -9,7 +9,7 @@
 #include <string>
 
 #include "dualhex/plugin/ideal_measurement.h"
-#include "runner/mujoco_errors.h"
+#include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/sensors.h"
 #include "dualhex/plugin/vehicle_plugin.h"
 #include "test_util.h"
@@ -46,37 +46,34 @@ TEST(Rng, SeededSequencesAndNormalMoments) {
 // A hovering vehicle in sensors mode.
 struct Flight {
   mjModel* m = nullptr;
-  std::unique_ptr<plugin::VehiclePlugin> p;
-  std::unique_ptr<plugin::Registration> reg;
   mjData* d = nullptr;
+  plugin::VehiclePlugin* p = nullptr;  // owned by d
 
   explicit Flight(const plugin::SensorConfig& cfg, bool with_controller = true) {
-    runner::install_error_handlers();
     char err[1000] = "";
     m = mj_loadXML(SourcePath("models/scene.xml").c_str(), nullptr, err, sizeof(err));
     if (!m) throw std::runtime_error(err);
     std::string why;
-    p = plugin::VehiclePlugin::create(m, &why);
-    if (!p) throw std::runtime_error(why);
+    d = mj_makeData(m);
+    p = plugin::VehiclePlugin::of(m, d);
+    if (!p) throw std::runtime_error("no dualhex.vehicle instance");
     const control::VehicleParams params = plugin::controller_params_from_model(m, p->vehicle());
     control::ReferenceSpec ref;
     ref.path = control::PathType::kSetpoint;
     ref.setpoint_W = control::Vec3(0, 0, 1.5);
-    if (with_controller)
-      p->set_controller(std::make_shared<const control::Controller>(params, control::ControllerSettings{}), ref);
+    p->set_controller(with_controller
+                          ? std::make_shared<const control::Controller>(params, control::ControllerSettings{})
+                          : nullptr);
+    p->set_reference(ref);
     control::EstimatorSettings es = plugin::estimator_settings_for(cfg, control::EstimatorSettings{});
     es.gravity_m_s2 = params.gravity_m_s2;
-    if (!p->set_sensors(cfg, es, &why)) throw std::runtime_error(why);
-    reg = std::make_unique<plugin::Registration>(m, p.get());
-    d = mj_makeData(m);
-    p->init_data(d);
+    if (!p->set_sensors(m, cfg, es, &why)) throw std::runtime_error(why);
     d->qpos[p->vehicle().root_qpos + 2] = 1.5;
     const double w = std::sqrt(params.mass_kg * params.gravity_m_s2 / 6.0 / params.C_L);
     for (const auto& r : p->vehicle().rotor_ids) d->act[r.act_adr] = w;
     mj_forward(m, d);
   }
   ~Flight() {
-    reg.reset();
     mj_deleteData(d);
     mj_deleteModel(m);
   }
@@ -96,12 +93,12 @@ bool same_state(const mjModel* m, const mjData* a, const mjData* b) {
   return std::memcmp(a->qpos, b->qpos, sizeof(mjtNum) * m->nq) == 0 &&
          std::memcmp(a->qvel, b->qvel, sizeof(mjtNum) * m->nv) == 0 &&
          std::memcmp(a->act, b->act, sizeof(mjtNum) * m->na) == 0 &&
-         std::memcmp(a->userdata, b->userdata, sizeof(mjtNum) * m->nuserdata) == 0;
+         std::memcmp(a->plugin_state, b->plugin_state, sizeof(mjtNum) * m->npluginstate) == 0;
 }
 
-TEST(SensorsMode, UserdataFitsTheModel) {
+TEST(SensorsMode, PluginStateHoldsTheSensorsAndEstimator) {
   Flight f(sensors_on());
-  EXPECT_GE(f.m->nuserdata, plugin::UserdataLayout::kTotal);
+  EXPECT_EQ(f.m->npluginstate, plugin::PluginStateLayout::kTotal);
 }
 
 TEST(SensorsMode, CopiedDataContinuesBitForBit) {
@@ -114,7 +111,7 @@ TEST(SensorsMode, CopiedDataContinuesBitForBit) {
     mj_step(f.m, c);
   }
   EXPECT_TRUE(same_state(f.m, f.d, c));
-  EXPECT_GT(f.p->sensor_state(f.d).uwb.delivered, 40.0);
+  EXPECT_GT(f.p->sensor_state(f.m, f.d).uwb.delivered, 40.0);
   mj_deleteData(c);
 }
 
@@ -164,7 +161,7 @@ TEST(SensorsMode, NoiseFreeReadingsMatchMujocoSensors) {
     mjtNum prev_acc[3];
     for (int k = 0; k < 3; ++k) prev_acc[k] = f.d->sensordata[acc + k];
     mj_step(f.m, f.d);
-    const plugin::SensorState s = f.p->sensor_state(f.d);
+    const plugin::SensorState s = f.p->sensor_state(f.m, f.d);
     // The gyro reading was taken at control time of this step, from the state before integration:
     // recompute it by comparing against the estimator's input, i.e. the stored reading, bias 0.
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.imu[0].accel[k], prev_acc[k], 0.02);
@@ -176,7 +173,7 @@ TEST(SensorsMode, NoiseFreeReadingsMatchMujocoSensors) {
   mjtNum g[3];
   for (int k = 0; k < 3; ++k) g[k] = f.d->sensordata[gyr + k];
   mj_step(f.m, f.d);
-  const plugin::SensorState s = f.p->sensor_state(f.d);
+  const plugin::SensorState s = f.p->sensor_state(f.m, f.d);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.imu[0].gyro[k], g[k], 1e-12);
 }
 
@@ -196,12 +193,12 @@ TEST(SensorsMode, DropoutStopsTheFixes) {
   c.uwb_dropouts.push_back({0.5, 0.5});
   Flight f(c);
   f.steps(500);
-  const double before = f.p->sensor_state(f.d).uwb.delivered;
+  const double before = f.p->sensor_state(f.m, f.d).uwb.delivered;
   f.steps(500);
-  const double after = f.p->sensor_state(f.d).uwb.delivered;
+  const double after = f.p->sensor_state(f.m, f.d).uwb.delivered;
   EXPECT_LE(after - before, 1.0);  // the fix measured just before the window arrives 20 ms late
   f.steps(500);
-  EXPECT_GT(f.p->sensor_state(f.d).uwb.delivered - after, 20.0);
+  EXPECT_GT(f.p->sensor_state(f.m, f.d).uwb.delivered - after, 20.0);
 }
 
 TEST(SensorsMode, StuckUwbRepeatsItsLastFixOnSchedule) {
@@ -212,20 +209,20 @@ TEST(SensorsMode, StuckUwbRepeatsItsLastFixOnSchedule) {
   Flight f(c), healthy(sensors_on());
   f.steps(495);
   healthy.steps(495);
-  const plugin::UwbState frozen = f.p->sensor_state(f.d).uwb;
+  const plugin::UwbState frozen = f.p->sensor_state(f.m, f.d).uwb;
   ASSERT_EQ(frozen.have_last, 1.0);
   f.steps(1000);
   healthy.steps(1000);
-  const plugin::UwbState after = f.p->sensor_state(f.d).uwb;
+  const plugin::UwbState after = f.p->sensor_state(f.m, f.d).uwb;
   EXPECT_GT(after.delivered - frozen.delivered, 45.0);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(after.last_p[i], frozen.last_p[i]);
     EXPECT_EQ(after.last_v[i], frozen.last_v[i]);
     for (int j = 0; j < static_cast<int>(after.count); ++j) EXPECT_EQ(after.queue[j].p[i], frozen.last_p[i]);
   }
-  EXPECT_NE(healthy.p->sensor_state(healthy.d).uwb.last_p[0], frozen.last_p[0]);
+  EXPECT_NE(healthy.p->sensor_state(healthy.m, healthy.d).uwb.last_p[0], frozen.last_p[0]);
   // Up to the fault the flight is the healthy one, and the random streams stay aligned after it.
-  EXPECT_EQ(f.p->sensor_state(f.d).rng.w[0], healthy.p->sensor_state(healthy.d).rng.w[0]);
+  EXPECT_EQ(f.p->sensor_state(f.m, f.d).rng.w[0], healthy.p->sensor_state(healthy.m, healthy.d).rng.w[0]);
 }
 
 TEST(SensorsMode, StuckGyroRepeatsItsLastReading) {
@@ -237,9 +234,9 @@ TEST(SensorsMode, StuckGyroRepeatsItsLastReading) {
   EXPECT_EQ(f.p->sensors().stuck_start(plugin::StuckSensor::kTopGyro), 0.3);
   EXPECT_TRUE(std::isinf(f.p->sensors().stuck_start(plugin::StuckSensor::kFuselageGyro)));
   f.steps(300);  // the last sample before the fault (t = 0.299 s)
-  const plugin::SensorState before = f.p->sensor_state(f.d);
+  const plugin::SensorState before = f.p->sensor_state(f.m, f.d);
   f.steps(200);
-  const plugin::SensorState after = f.p->sensor_state(f.d);
+  const plugin::SensorState after = f.p->sensor_state(f.m, f.d);
   EXPECT_EQ(after.imu[1].last_index - before.imu[1].last_index, 200.0);
   bool others_moved = false;
   for (int i = 0; i < 3; ++i) {
@@ -263,9 +260,9 @@ TEST(SensorsMode, StuckFromTheStartRepeatsTheFirstReading) {
   c.stuck.push_back({plugin::StuckSensor::kFuselageAccel, 0.0});
   Flight f(c);
   f.steps(1);
-  const plugin::SensorState first = f.p->sensor_state(f.d);
+  const plugin::SensorState first = f.p->sensor_state(f.m, f.d);
   f.steps(100);
-  const plugin::SensorState later = f.p->sensor_state(f.d);
+  const plugin::SensorState later = f.p->sensor_state(f.m, f.d);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(later.imu[0].accel[i], first.imu[0].accel[i]);
 }
 

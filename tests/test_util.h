@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -78,15 +77,10 @@ inline ModelPtr LoadModel(const std::string& path) {
 inline ModelPtr LoadModelFromString(
     const std::string& xml, const std::string& name = "model.xml",
     const std::vector<std::pair<std::string, std::string>>& extra = {}) {
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: keep it off the stack
+  auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   auto add = [&](const std::string& file, const std::string& text) {
-    if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(text.size())) != 0)
-      return false;
-    int i = mj_findFileVFS(vfs.get(), file.c_str());
-    if (i < 0) return false;
-    std::memcpy(vfs->filedata[i], text.data(), text.size());
-    return true;
+    return mj_addBufferVFS(vfs.get(), file.c_str(), text.data(), static_cast<int>(text.size())) == 0;
   };
   bool ok = add(name, xml);
   for (const auto& [file, text] : extra) ok = ok && add(file, text);
@@ -125,12 +119,9 @@ inline DataPtr MakeData(const mjModel* m) { return DataPtr(mj_makeData(m)); }
 
 // Fails the current test if mjData recorded any MuJoCo warning.
 inline void ExpectNoWarnings(const mjData* d) {
-  static const char* const kNames[mjNWARNING] = {
-      "INERTIA", "CONTACTFULL", "CNSTRFULL", "VGEOMFULL",
-      "BADQPOS", "BADQVEL",     "BADQACC",   "BADCTRL"};
   for (int i = 0; i < mjNWARNING; ++i) {
     EXPECT_EQ(d->warning[i].number, 0)
-        << "MuJoCo warning " << kNames[i] << " at time " << d->time
+        << "MuJoCo warning number " << i << " (mjtWarning) at time " << d->time
         << " (info " << d->warning[i].lastinfo << ")";
   }
 }

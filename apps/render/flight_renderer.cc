@@ -159,6 +159,9 @@ std::unique_ptr<FlightRenderer> FlightRenderer::create(const runner::Simulation&
     rot.prop_geom = mj_name2id(vm, mjOBJ_GEOM, prop.c_str());
     if (rot.prop_geom >= 0) rot.radius_m = vm->geom_size[3 * rot.prop_geom];
     rot.angle_rad = 0.37 * i;  // so the blades do not all start parallel
+    // The plugin skips the arrow of a rotor whose actuator group is off in mjvOption.
+    const int group = vm->actuator_group[rot.actuator];
+    if (!settings.thrust_arrows && group >= 0 && group < mjNGROUP) r->option_.actuatorgroup[group] = 0;
   }
   r->next_trail_t_ = 0.0;
   return r;
@@ -208,7 +211,7 @@ void FlightRenderer::add_reference_path() {
     if (!g) return;
     mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
     set_decor(g);
-    mjv_makeConnector(g, mjGEOM_LINE, w, seg[0], seg[1], seg[2], seg[3], seg[4], seg[5]);
+    mjv_connector(g, mjGEOM_LINE, w, seg.data(), seg.data() + 3);
   }
 }
 
@@ -228,7 +231,7 @@ void FlightRenderer::add_trail() {
     if (!g) return;
     mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
     set_decor(g);
-    mjv_makeConnector(g, mjGEOM_LINE, w, a[0], a[1], a[2], b[0], b[1], b[2]);
+    mjv_connector(g, mjGEOM_LINE, w, a.data(), b);
   }
 }
 
@@ -249,26 +252,6 @@ void FlightRenderer::add_propellers() {
     if (!g) return;
     mjv_initGeom(g, mjGEOM_BOX, size, pos, mat, rgba);
     set_decor(g);
-  }
-}
-
-void FlightRenderer::add_thrust_arrows() {
-  const float rgba[4] = {1.0f, 0.85f, 0.1f, 1.0f};
-  for (const Rotor& rot : rotors_) {
-    if (rot.site < 0 || rot.actuator < 0) continue;
-    const double length = settings_.thrust_arrow_m_per_N * scratch_->actuator_force[rot.actuator];
-    if (!(length > 1e-4)) continue;
-    const mjtNum* p = scratch_->site_xpos + 3 * rot.site;
-    const mjtNum* R = scratch_->site_xmat + 9 * rot.site;
-    const double z[3] = {R[2], R[5], R[8]};
-    const double lift = 0.025;  // start just above the propeller disc
-    const double a[3] = {p[0] + lift * z[0], p[1] + lift * z[1], p[2] + lift * z[2]};
-    mjvGeom* g = add_geom();
-    if (!g) return;
-    mjv_initGeom(g, mjGEOM_ARROW, nullptr, nullptr, nullptr, rgba);
-    set_decor(g);
-    mjv_makeConnector(g, mjGEOM_ARROW, 0.005, a[0], a[1], a[2], a[0] + length * z[0], a[1] + length * z[1],
-                      a[2] + length * z[2]);
   }
 }
 
@@ -335,12 +318,25 @@ void FlightRenderer::follow_with_sun() {
   const double* c = scratch_->subtree_com + 3 * fuselage_body_;
   for (int i = 0; i < scene_.nlight; ++i) {
     mjvLight& l = scene_.lights[i];
-    if (!l.directional || l.headlight) continue;
+    if (l.type != mjLIGHT_DIRECTIONAL || l.headlight) continue;
     const double n = std::sqrt(l.dir[0] * l.dir[0] + l.dir[1] * l.dir[1] + l.dir[2] * l.dir[2]);
     if (!(n > 0.0)) continue;
     // Start above the vehicle, far enough that the vehicle and the floor below it are inside.
     const double back = std::max(2.0, c[2] + 1.0) / (std::fabs(l.dir[2]) / n + 1e-3);
     for (int k = 0; k < 3; ++k) l.pos[k] = static_cast<float>(c[k] - back * l.dir[k] / n);
+  }
+}
+
+void FlightRenderer::planes_cast_no_shadow() {
+  // MuJoCo 4's shadow pass (reverse-Z depth, fixed glPolygonOffset) leaves the floor
+  // speckled with its own shadow ("shadow acne", black dots over the whole shadow-map box)
+  // under OSMesa: the floor fails the depth test against itself. Nothing lies below a plane
+  // for it to shade, so the planes are left out of the shadow map: mjr_render skips decor
+  // geoms when casting (and only then), so the floor still receives the vehicle's shadow
+  // and is drawn, textured and reflecting as before.
+  for (int i = 0; i < scene_.ngeom; ++i) {
+    mjvGeom& g = scene_.geoms[i];
+    if (g.type == mjGEOM_PLANE) g.category = mjCAT_DECOR;
   }
 }
 
@@ -353,12 +349,13 @@ void FlightRenderer::render(const runner::Simulation& sim, std::vector<unsigned 
     // A diverging state: draw what the copy holds.
   }
   const Readout r = readout(sim);
+  // Also runs the plugin's visualize callback on scratch_'s own instance: the thrust arrows.
   mjv_updateScene(vis_model_, scratch_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   follow_with_sun();
+  planes_cast_no_shadow();
   add_reference_path();
   add_trail();
   add_propellers();
-  add_thrust_arrows();
   mjr_render(gl_->viewport(), &scene_, gl_->context());
   draw_hud(r, sim);
   gl_->read_rgb_top_down(rgb);

@@ -1,10 +1,15 @@
 // Draws one flight: the MuJoCo scene of the vehicle (as dualhex-sim flies it) plus the
 // renderer's decorations -- spinning propeller blades, the reference path, a fading trail
-// of the flown path, thrust arrows -- and a HUD, into RGB images.
+// of the flown path -- and a HUD, into RGB images. The thrust arrows are not the renderer's:
+// the vehicle plugin's visualize callback adds them inside mjv_updateScene (0.05 m per N,
+// plugin/include/dualhex/plugin/thrust_arrows.h).
 //
 // Visual only: the simulation's mjData is never written. Each frame copies it into a scratch
-// mjData and runs mj_forward there (the plugin keeps no state outside mjData, so this cannot
-// change the flight), so the picture and the HUD show the state at the frame's time.
+// mjData and runs mj_forward there, so the picture and the HUD show the state at the frame's
+// time. The scratch mjData is made by mj_makeData of the simulation's model, so it has its
+// own plugin instances (the visualize callback reads them); mj_copyData copies the plugin
+// state and, through the plugin's copy callback, its per-mjData settings. Nothing is shared
+// with the flight's mjData, so drawing cannot change the flight.
 // Renderer-side state (propeller angles, the trail) is updated by observe_step() after
 // every physics step.
 #pragma once
@@ -32,7 +37,9 @@ struct RenderSettings {
   std::string camera = "chase";
   double trail_s = 3.0;            // length of the flown-path trail, simulated seconds
   double trail_sample_s = 0.02;    // one trail point per this much simulated time
-  double thrust_arrow_m_per_N = 0.05;
+  // The plugin draws the arrows (its scale is fixed, 0.05 m per N); false hides them by
+  // turning off the rotors' actuator group in mjvOption, which the plugin honours.
+  bool thrust_arrows = true;
 };
 
 // Whether settings.camera names something this model can show; *error lists the choices.
@@ -61,8 +68,8 @@ class FlightRenderer {
   void add_reference_path();
   void add_trail();
   void add_propellers();
-  void add_thrust_arrows();
   void follow_with_sun();
+  void planes_cast_no_shadow();
   void draw_hud(const Readout& r, const runner::Simulation& sim);
 
   RenderSettings settings_;

@@ -2,9 +2,10 @@
 // colour buffer, made current, and the MuJoCo mjrContext built on it, set to render into
 // MuJoCo's offscreen framebuffer. Destroying it frees both, in the right order.
 //
-// MuJoCo 2.2.2's GL loader tries EGL first, so the OSMesa context must be current before
-// mjr_makeContext: create() does exactly that. One instance per thread (OSMesa contexts
-// are current per thread); not copyable.
+// MuJoCo's GL loader takes the functions of the current context (it finds
+// OSMesaGetProcAddress in the process; libOSMesa is linked, not EGL), so the OSMesa context
+// must be current before mjr_makeContext: create() does exactly that. One instance per
+// thread (OSMesa contexts are current per thread); not copyable.
 #pragma once
 
 #include <memory>

@@ -1,10 +1,30 @@
 #include "runner/model_loader.h"
 
 #include <mutex>
+#include <sstream>
+#include <vector>
 
 #include "runner/mujoco_errors.h"
 
 namespace dualhex::runner {
+namespace {
+// The compiler's message on one line: MuJoCo appends the plugin's reason (its mju_warning)
+// after a newline, once per init attempt; keep each line once, joined by "; ".
+std::string one_line(const char* text) {
+  std::istringstream in(text);
+  std::vector<std::string> seen;
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    bool dup = false;
+    for (const std::string& s : seen) dup |= s == line;
+    if (dup) continue;
+    seen.push_back(line);
+    out += (out.empty() ? "" : "; ") + line;
+  }
+  return out;
+}
+}  // namespace
 
 mjModel* load_model(const std::string& path, double timestep_s, std::string* error) {
   runner::install_error_handlers();
@@ -19,7 +39,7 @@ mjModel* load_model(const std::string& path, double timestep_s, std::string* err
     return nullptr;
   }
   if (!m) {
-    *error = path + ": cannot load model: " + buf;
+    *error = path + ": cannot load model: " + one_line(buf);
     return nullptr;
   }
   m->opt.timestep = timestep_s;

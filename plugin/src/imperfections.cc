@@ -56,7 +56,9 @@ bool apply_model_imperfections(mjModel* m, const VehicleModel& v, const Imperfec
     m->actuator_gear[6 * a + 5] *= imp.C_T_scale[i] / imp.C_L_scale[i];
   }
   // Masses and centres of mass feed derived constants (body_subtreemass, which mj_comPos
-  // divides by, and the constraint solver's inverse weights): recompute them.
+  // divides by, the constraint solver's inverse weights, and body_sameframe: without its
+  // recomputation kinematics would take the fuselage's centre of mass to be at its origin and
+  // ignore the offset): recompute them.
   mjData* d = mj_makeData(m);
   mj_setConst(m, d);
   mj_deleteData(d);

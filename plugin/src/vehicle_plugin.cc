@@ -61,7 +61,7 @@ const VehiclePlugin* VehiclePlugin::of(const mjModel* m, const mjData* d) { retu
 
 void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> controller) {
   controller_ = std::move(controller);
-  if (controller_) mode_ = ControlMode::kInternal;
+  mode_ = controller_ ? ControlMode::kInternal : ControlMode::kExternal;
 }
 
 void VehiclePlugin::set_reference(const control::ReferenceSpec& reference) {

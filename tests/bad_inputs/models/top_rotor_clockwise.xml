@@ -1,26 +1,45 @@
+<!-- Broken on purpose (rotor2 gear +0.016): written by tests/bad_inputs/make_bad_models.py from
+     models/dualhex.xml. dualhex-sim must refuse it with exit 2, naming the field. -->
 <!--
   dualhex: the dual-frame hexacopter (vehicle only; include it in a scene, see scene.xml).
   Conventions and parameter reasons: models/README.md and /work/shared/DESIGN.md.
   Body frame B of "fuselage": x forward, y left, z up, origin at the composite centre of
   mass at zero tilt. Angles in degrees (compiler angle="degree"); joint margins would be
-  radians. MuJoCo 2.2.2 has no autolimits: every limit is declared limited="true".
-  The rotor plugin (plugin/) implements the user actuator dynamics and gain; without it
-  MuJoCo's user dyn/gain return 0 and the rotors are inert.
+  radians. Every limit is declared limited="true" (autolimits would infer it; explicit is clearer).
+  The rotors, their reactions and the controller are the engine plugin dualhex.vehicle
+  (libdualhex_plugin, plugin/README.md): load the library before this model, or MuJoCo
+  rejects the model with "unknown plugin".
 -->
 <mujoco model="dualhex">
   <!-- inertiafromgeom="false": only the explicit <inertial> elements carry mass, so the
        visual geoms and landing gear add nothing to m and J. -->
   <compiler angle="degree" inertiafromgeom="false" coordinate="local"/>
 
-  <!-- The plugin keeps controller / filter / sensor / RNG state here and checks the size. -->
-  <size nuserdata="512"/>
-
-  <custom>
-    <!-- Rotor (motor bell + 4-inch prop) inertia about the spin axis, kg m^2. -->
-    <numeric name="dualhex_rotor_inertia" data="4e-6"/>
-    <!-- 1: the plugin applies the rotors' gyroscopic and spin-up reaction torques. -->
-    <numeric name="dualhex_gyroscopic" data="1"/>
-  </custom>
+  <!-- The vehicle's engine plugin: every setting is a config key (plugin/README.md has the
+       table with units, defaults and ranges; the values here are the defaults, written out).
+       Its state (controller, sensors, estimator, RNG, per-run settings) is in
+       mjData.plugin_state; the rotor speeds are the six actuators' activations. -->
+  <extension>
+    <plugin plugin="dualhex.vehicle">
+      <instance name="dualhex">
+        <!-- internal: the controller flies the vehicle to the reference; external: ctrl drives the ESCs. -->
+        <config key="mode" value="internal"/>
+        <!-- Rotor: f = C_L w^2 (N s^2), w_max (rad/s), motor time constants up/down and the
+             closed-loop ESC (s), rotor inertia about its axis (kg m^2), gyroscopic reactions. -->
+        <config key="thrust_coefficient" value="3.846153846153846e-7"/>
+        <config key="omega_max" value="2600"/>
+        <config key="tau_up" value="0.020"/>
+        <config key="tau_down" value="0.030"/>
+        <config key="tau_esc" value="0.006"/>
+        <config key="rotor_inertia" value="4e-6"/>
+        <config key="gyroscopic" value="true"/>
+        <!-- Controller loop rates (Hz): position, attitude and allocation, frames and mixers. -->
+        <config key="position_rate" value="200"/>
+        <config key="attitude_rate" value="500"/>
+        <config key="frame_rate" value="1000"/>
+      </instance>
+    </plugin>
+  </extension>
 
   <default>
     <default class="dualhex">
@@ -29,9 +48,6 @@
       <site group="4" size="0.004" rgba="1 0.2 0.2 1"/>
       <joint limited="true" range="-20 20" damping="0" armature="0"
              solreflimit="0.002 1" solimplimit="0.99 0.999 0.001"/>
-      <general dyntype="user" gaintype="user" biastype="none"
-               ctrllimited="true" ctrlrange="0 1" actlimited="true" actrange="0 2600"
-               dynprm="0.020 0.030 0.006" gainprm="3.846153846153846e-7"/>
       <default class="dualhex_frame">
         <geom rgba="0.15 0.15 0.15 1"/>
       </default>
@@ -136,17 +152,17 @@
     </body>
   </worldbody>
 
-  <!-- Rotors: ctrl u in [0,1] = ESC command; act = rotor speed w in rad/s, [0, 2600].
-       dynprm = (spin-up tau 0.020 s, spin-down tau 0.030 s, closed-loop ESC tau 0.006 s;
-       0 = open loop). gainprm[0] = C_L (f = C_L w^2). gear = (0 0 1 0 0 -/+kappa):
-       thrust along the site z, reaction torque -kappa f (top, CCW) / +kappa f (bottom, CW). -->
+  <!-- Rotors: actuators of the plugin instance. ctrl u in [0,1] = ESC command (external
+       mode); act = rotor speed w in rad/s (the plugin keeps it in [0, omega_max]).
+       actuator_force = thrust C_L w^2 along the site's z; gear = (0 0 1 0 0 -/+kappa) turns
+       it into the drag torque -kappa f (top, CCW) / +kappa f (bottom, CW) about that axis. -->
   <actuator>
-    <general name="rotor1" class="dualhex" site="rotor1" gear="0 0 1 0 0 -0.016"/>
-    <general name="rotor2" class="dualhex" site="rotor2" gear="0 0 1 0 0 0.016"/>
-    <general name="rotor3" class="dualhex" site="rotor3" gear="0 0 1 0 0 -0.016"/>
-    <general name="rotor4" class="dualhex" site="rotor4" gear="0 0 1 0 0 0.016"/>
-    <general name="rotor5" class="dualhex" site="rotor5" gear="0 0 1 0 0 0.016"/>
-    <general name="rotor6" class="dualhex" site="rotor6" gear="0 0 1 0 0 0.016"/>
+    <plugin name="rotor1" instance="dualhex" site="rotor1" gear="0 0 1 0 0 -0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor2" instance="dualhex" site="rotor2" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor3" instance="dualhex" site="rotor3" gear="0 0 1 0 0 -0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor4" instance="dualhex" site="rotor4" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor5" instance="dualhex" site="rotor5" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
+    <plugin name="rotor6" instance="dualhex" site="rotor6" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
   </actuator>
 
   <!-- Ideal (noise-free) IMU signals; the plugin adds datasheet noise if asked. -->

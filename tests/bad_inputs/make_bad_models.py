@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Writes the broken vehicle models of tests/bad_inputs/models/ from models/dualhex.xml, one
+edit each (README.md beside this file has the table), so that the corpus follows the real
+model. malformed.xml, not_a_vehicle.xml and no_frames.xml are written by hand.
+
+Run: .venv/bin/python tests/bad_inputs/make_bad_models.py  (from the repository root)
+"""
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..", "..")
+
+
+def config(key, old, new):
+    return (f'<config key="{key}" value="{old}"/>', f'<config key="{key}" value="{new}"/>')
+
+
+ROTOR3_ACT = ('    <plugin name="rotor3" instance="dualhex" site="rotor3" gear="0 0 1 0 0 -0.016" actdim="1" '
+              'ctrllimited="true" ctrlrange="0 1"/>\n')
+VARIANTS = {
+    "no_rotor3": ("rotor3 site and actuator removed",
+                  [('        <site name="rotor3" pos="0.06 -0.1039230484541326 0"/>\n', ""), (ROTOR3_ACT, "")]),
+    "no_bottom_pitch": ("bottom frame has one hinge",
+                        [('<joint name="bottom_pitch" type="hinge" axis="0 1 0"/>', "<!-- bottom_pitch removed -->")]),
+    "negative_time_constant": ("config tau_up -0.020", [config("tau_up", "0.020", "-0.020")]),
+    "top_rotor_clockwise": ("rotor2 gear +0.016", [('site="rotor2" gear="0 0 1 0 0 -0.016"', 'site="rotor2" gear="0 0 1 0 0 0.016"')]),
+    "unknown_config_key": ("config key tau_upp, a typo",
+                           [('<config key="tau_up" value="0.020"/>', '<config key="tau_upp" value="0.020"/>')]),
+    "negative_rotor_inertia": ("config rotor_inertia -4e-6", [config("rotor_inertia", "4e-6", "-4e-6")]),
+    "unlimited_hinges": ('limited="false"', [('<joint limited="true"', '<joint limited="false"')]),
+    "zero_thrust_coefficient": ("config thrust_coefficient 0",
+                                [config("thrust_coefficient", "3.846153846153846e-7", "0")]),
+}
+
+source = open(os.path.join(ROOT, "models", "dualhex.xml")).read()
+for name, (what, edits) in VARIANTS.items():
+    text = source
+    for old, new in edits:
+        assert text.count(old) == 1, f"{name}: edit does not match exactly once: {old!r}"
+        text = text.replace(old, new)
+    header = (f"<!-- Broken on purpose ({what}): written by tests/bad_inputs/make_bad_models.py from\n"
+              f"     models/dualhex.xml. dualhex-sim must refuse it with exit 2, naming the field. -->\n")
+    with open(os.path.join(HERE, "models", name + ".xml"), "w") as fh:
+        fh.write(header + text)
+    print("wrote", name)

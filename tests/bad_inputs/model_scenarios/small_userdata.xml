@@ -1,7 +1,0 @@
-<!-- The hover scenario on the broken model models/small_userdata.xml: dualhex-sim must exit 2 naming it. -->
-<scenario name="bad_model_small_userdata">
-  <model file="../models/small_userdata.xml"/>
-  <simulation duration="1"/>
-  <initial position="0 0 1"/>
-  <reference><setpoint position="0 0 1"/></reference>
-</scenario>
