@@ -35,6 +35,10 @@
         <config key="position_rate" value="200"/>
         <config key="attitude_rate" value="500"/>
         <config key="frame_rate" value="1000"/>
+        <!-- ideal: the controller reads the truth; datasheet: the sensor models and the
+             estimator (plugin/README.md), seeded by sensor_seed. -->
+        <config key="sensing" value="ideal"/>
+        <config key="sensor_seed" value="1"/>
       </instance>
     </plugin>
   </extension>
@@ -163,7 +167,10 @@
     <plugin name="rotor6" instance="dualhex" site="rotor6" gear="0 0 1 0 0 0.016" actdim="1" ctrllimited="true" ctrlrange="0 1"/>
   </actuator>
 
-  <!-- Ideal (noise-free) IMU signals; the plugin adds datasheet noise if asked. -->
+  <!-- MuJoCo's own ideal IMU signals (for logging and checks), then the plugin's sensors: what
+       the vehicle's BMI088, two MPU6050 and UWB tag read (datasheet models with sensing =
+       "datasheet", the truth with "ideal") and the estimate the controller flies on
+       (plugin/README.md, "Sensors"). -->
   <sensor>
     <gyro name="fuselage_gyro" site="imu_fuselage"/>
     <accelerometer name="fuselage_accel" site="imu_fuselage"/>
@@ -173,5 +180,17 @@
     <accelerometer name="bottom_accel" site="imu_bottom"/>
     <framepos name="fuselage_pos" objtype="site" objname="imu_fuselage"/>
     <framequat name="fuselage_quat" objtype="site" objname="imu_fuselage"/>
+    <plugin name="bmi088_gyro" instance="dualhex"/>
+    <plugin name="bmi088_accel" instance="dualhex"/>
+    <plugin name="top_mpu6050_gyro" instance="dualhex"/>
+    <plugin name="top_mpu6050_accel" instance="dualhex"/>
+    <plugin name="bottom_mpu6050_gyro" instance="dualhex"/>
+    <plugin name="bottom_mpu6050_accel" instance="dualhex"/>
+    <plugin name="uwb_position" instance="dualhex"/>
+    <plugin name="uwb_velocity" instance="dualhex"/>
+    <plugin name="estimate_position" instance="dualhex"/>
+    <plugin name="estimate_velocity" instance="dualhex"/>
+    <plugin name="estimate_attitude" instance="dualhex"/>
+    <plugin name="estimate_tilts" instance="dualhex"/>
   </sensor>
 </mujoco>

@@ -5,6 +5,7 @@
 add_library(dualhex_plugin SHARED
   src/engine_plugin.cc
   src/plugin_config.cc
+  src/plugin_sensors.cc
   src/rotor_model.cc
   src/rotor_set.cc
   src/thrust_arrows.cc

@@ -22,6 +22,7 @@
 #include "dualhex/controller/allocation.h"
 #include "dualhex/controller/body_controller.h"
 #include "dualhex/controller/controller.h"
+#include "dualhex/controller/loop_schedule.h"
 #include "dualhex/controller/frame_controller.h"
 #include "dualhex/controller/geometry.h"
 #include "dualhex/controller/mixer.h"
@@ -1040,3 +1041,30 @@ TEST(FrameController, GyroscopicAndEulerTerms) {
 
 }  // namespace
 }  // namespace dualhex::control
+
+// ---------------------------------------------------------------------------------------
+// The loop scheduler (loop_schedule.h) over an hour of MuJoCo-style time, t += dt.
+
+TEST(LoopSchedule, EveryLoopTicksOncePerPeriodOverAnHour) {
+  using dualhex::control::step_time;
+  using dualhex::control::tick_index;
+  const double dt = 0.001;
+  double t = 0.0;
+  long bad_1k = 0, bad_200 = 0, raw_skips = 0;
+  for (long k = 1; k <= 3600000; ++k) {
+    t += dt;  // what mj_step does to d->time
+    const double ts = step_time(t, dt);
+    bad_1k += tick_index(ts, 1000.0) != static_cast<double>(k);
+    bad_200 += tick_index(ts, 200.0) != static_cast<double>(k / 5);
+    // The rule before the fix: floor(t * rate + 1e-9) on the accumulated time.
+    raw_skips += std::floor(t * 1000.0 + 1e-9) != static_cast<double>(k);
+  }
+  // Exact: the step index is recovered from the accumulated time and a loop ticks at its
+  // boundary, never one step early or late.
+  EXPECT_EQ(bad_1k, 0);
+  EXPECT_EQ(bad_200, 0);
+  // Not vacuous: the accumulated time alone misses ticks (the first at k = 11621).
+  EXPECT_GT(raw_skips, 0);
+  // RK4's mid-step stage belongs to the step it starts from.
+  EXPECT_EQ(step_time(5 * dt + 0.5 * dt, dt), 5 * dt);
+}

@@ -923,4 +923,79 @@ TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
   EXPECT_EQ(LoadError(xml, ReadSourceFile("models/scene.xml")), "");
 }
 
+// ---------------------------------------------------------------------------------------
+// 10. The plugin sensors (plugin_sensors.h) in d->sensordata.
+
+const mjtNum* Sensor(const Sim& s, const char* name) {
+  const int id = mj_name2id(s.m.get(), mjOBJ_SENSOR, name);
+  EXPECT_GE(id, 0) << name;
+  return id < 0 ? nullptr : s.d->sensordata + s.m->sensor_adr[id];
+}
+double MaxDiff(const mjtNum* a, const mjtNum* b, int n) {
+  double e = 0.0;
+  for (int i = 0; i < n; ++i) e = std::fmax(e, std::fabs(a[i] - b[i]));
+  return e;
+}
+
+// Ideal sensing: the plugin's IMU and UWB outputs are MuJoCo's own gyro, accelerometer and
+// framepos of the same sites, and the estimate is the truth the controller reads.
+TEST(PluginSensors, IdealReadingsEqualMujocosSensorsAndTheTruth) {
+  auto s = InternalSimInFlight();
+  ASSERT_NE(s, nullptr);
+  mj_forward(s->m.get(), s->d.get());  // sensordata of the current state (mj_step leaves the previous one)
+  const struct { const char* plugin; const char* native; } pairs[] = {
+      {"bmi088_gyro", "fuselage_gyro"},     {"bmi088_accel", "fuselage_accel"},
+      {"top_mpu6050_gyro", "top_gyro"},     {"top_mpu6050_accel", "top_accel"},
+      {"bottom_mpu6050_gyro", "bottom_gyro"}, {"bottom_mpu6050_accel", "bottom_accel"},
+      {"uwb_position", "fuselage_pos"}};
+  for (const auto& p : pairs) {
+    // 1e-12: the same MuJoCo functions of the same state, in another order at most.
+    EXPECT_LE(MaxDiff(Sensor(*s, p.plugin), Sensor(*s, p.native), 3), 1e-12) << p.plugin << " vs " << p.native;
+  }
+  const Vec3 w = ToVec3(Sensor(*s, "bmi088_gyro"));
+  EXPECT_GT(w.norm() + ToVec3(Sensor(*s, "bmi088_accel")).norm(), 1.0);  // not vacuous: g at least
+  const control::Measurement truth = s->p->estimate(s->m.get(), s->d.get());
+  EXPECT_EQ(MaxDiff(Sensor(*s, "estimate_position"), truth.p_W.data(), 3), 0.0);
+  EXPECT_EQ(MaxDiff(Sensor(*s, "estimate_velocity"), truth.v_W.data(), 3), 0.0);
+  const mjtNum* tilts = Sensor(*s, "estimate_tilts");
+  EXPECT_EQ(tilts[0], s->d->qpos[s->v().top.roll_qpos]);
+  EXPECT_EQ(tilts[3], s->d->qpos[s->v().bottom.pitch_qpos]);
+  const Eigen::Quaterniond q(Sensor(*s, "estimate_attitude")[0], Sensor(*s, "estimate_attitude")[1],
+                             Sensor(*s, "estimate_attitude")[2], Sensor(*s, "estimate_attitude")[3]);
+  EXPECT_LE((q.toRotationMatrix() - truth.R_WB).norm(), 1e-12);
+}
+
+// Datasheet sensing (config key sensing): the outputs are the sensor models' last samples,
+// which differ from the truth by their noise and bias.
+TEST(PluginSensors, DatasheetReadingsAreTheSensorModelsSamples) {
+  auto s = MakeSim({}, {{"sensing", "datasheet"}, {"sensor_seed", "7"}});
+  ASSERT_NE(s, nullptr);
+  ASSERT_TRUE(s->p->sensors_enabled());
+  const int k = s->v().mocap_reference;
+  s->d->mocap_pos[3 * k + 2] = 1.0;
+  for (int n = 0; n < 3000; ++n) mj_step(s->m.get(), s->d.get());
+  mj_forward(s->m.get(), s->d.get());
+  const plugin::SensorState st = s->p->sensor_state(s->m.get(), s->d.get());
+  EXPECT_EQ(MaxDiff(Sensor(*s, "bmi088_gyro"), st.imu[0].gyro, 3), 0.0);
+  EXPECT_EQ(MaxDiff(Sensor(*s, "top_mpu6050_accel"), st.imu[1].accel, 3), 0.0);
+  EXPECT_EQ(MaxDiff(Sensor(*s, "uwb_position"), st.uwb.last_p, 3), 0.0);
+  // Noise and bias: the BMI088 reading is off MuJoCo's ideal gyro (its white noise alone is
+  // 0.014 deg/s/sqrt(Hz) x sqrt(500 Hz) = 0.31 deg/s per sample), and the flight still holds
+  // 1 m within 0.2 m on its estimate.
+  EXPECT_GT(MaxDiff(Sensor(*s, "bmi088_gyro"), Sensor(*s, "fuselage_gyro"), 3), 1e-4);
+  EXPECT_NEAR(Sensor(*s, "estimate_position")[2], 1.0, 0.2);
+}
+
+// A sensor of the instance with a name the plugin does not know: the load fails naming it
+// and the allowed names.
+TEST(PluginSensors, UnknownSensorNameIsRejected) {
+  std::string xml = ReadSourceFile("models/dualhex.xml");
+  const std::string from = "<plugin name=\"uwb_velocity\" instance=\"dualhex\"/>";
+  ASSERT_NE(xml.find(from), std::string::npos);
+  xml.replace(xml.find(from), from.size(), "<plugin name=\"lidar\" instance=\"dualhex\"/>");
+  const std::string error = LoadError(xml, ReadSourceFile("models/scene.xml"));
+  EXPECT_NE(error.find("sensor 'lidar': unknown plugin sensor; allowed names: bmi088_gyro"), std::string::npos)
+      << error;
+}
+
 }  // namespace

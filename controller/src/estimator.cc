@@ -1,4 +1,5 @@
 #include "dualhex/controller/estimator.h"
+#include "dualhex/controller/loop_schedule.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double tick_index(double t_s, double rate_hz) { return std::floor(t_s * rate_hz + 1e-9); }
 
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 

@@ -1,4 +1,5 @@
 #include "dualhex/controller/rigid_controller.h"
+#include "dualhex/controller/loop_schedule.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 namespace dualhex::control {
 namespace {
 
-double tick_index(double t_s, double rate_hz) { return std::floor(t_s * rate_hz + 1e-9); }
 Vec3 v3(const double* a) { return Vec3(a[0], a[1], a[2]); }
 void put(double* a, const Vec3& v) { a[0] = v.x(); a[1] = v.y(); a[2] = v.z(); }
 

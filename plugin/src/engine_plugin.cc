@@ -14,9 +14,10 @@ namespace {
 
 // The config keys: plugin/README.md documents each with unit, default and range. MuJoCo's
 // compiler rejects any other key of an instance, naming it.
-const char* const kVehicleKeys[] = {"mode",     "thrust_coefficient", "omega_max",     "tau_up",
-                                    "tau_down", "tau_esc",            "rotor_inertia", "gyroscopic",
-                                    "position_rate", "attitude_rate", "frame_rate"};
+const char* const kVehicleKeys[] = {"mode",          "thrust_coefficient", "omega_max",  "tau_up",
+                                    "tau_down",      "tau_esc",            "rotor_inertia", "gyroscopic",
+                                    "position_rate", "attitude_rate",      "frame_rate", "sensing",
+                                    "sensor_seed"};
 const char* const kRigidKeys[] = {"thrust_coefficient", "omega_max",     "tau_up",    "tau_down",
                                   "tau_esc",            "rotor_inertia", "gyroscopic"};
 
@@ -58,6 +59,13 @@ struct Glue {
   static void compute(const mjModel* m, mjData* d, int instance, int capability) {
     if (capability == mjPLUGIN_PASSIVE) object<P>(d, instance)->compute_passive(m, d);
     else if (capability == mjPLUGIN_ACTUATOR) object<P>(d, instance)->compute_actuator(m, d);
+    else if constexpr (P::kHasSensors) {
+      if (capability == mjPLUGIN_SENSOR) object<P>(d, instance)->compute_sensors(m, d);
+    }
+  }
+  static int nsensordata(const mjModel* m, int, int sensor_id) {
+    if constexpr (P::kHasSensors) return P::sensor_size(m, sensor_id);
+    return 0;
   }
   static void act_dot(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->act_dot(m, d); }
   static void advance(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->advance(m, d); }
@@ -73,6 +81,13 @@ struct Glue {
     p.nattribute = static_cast<int>(N);
     p.attributes = keys;
     p.capabilityflags = mjPLUGIN_ACTUATOR | mjPLUGIN_PASSIVE;
+    if constexpr (P::kHasSensors) {
+      p.capabilityflags |= mjPLUGIN_SENSOR;
+      // Acceleration stage: the IMUs' ideal specific force needs it; the sensor models
+      // sampled earlier in the step (PASSIVE compute).
+      p.needstage = mjSTAGE_ACC;
+      p.nsensordata = nsensordata;
+    }
     p.nstate = nstate;
     p.init = init;
     p.destroy = destroy;

@@ -14,7 +14,7 @@ Mat3 xmat(const mjData* d, int body) { return Eigen::Map<const RowMat3>(d->xmat 
 // Angular velocity of a body in its own axes (rad/s).
 Vec3 local_rate(const mjModel* m, const mjData* d, int body) {
   mjtNum v[6];
-  mj_objectVelocity(m, d, mjOBJ_BODY, body, v, 1);
+  mj_objectVelocity(m, d, mjOBJ_XBODY, body, v, 1);
   return Vec3(v[0], v[1], v[2]);
 }
 

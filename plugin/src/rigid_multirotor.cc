@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "dualhex/controller/loop_schedule.h"
 #include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/mocap_pose.h"
 #include "dualhex/plugin/thrust_arrows.h"
@@ -94,7 +95,7 @@ void RigidMultirotor::reset_state(mjtNum* s) {
 
 control::RigidControllerState RigidMultirotor::controller_state(const mjModel* m, const mjData* d) const {
   control::RigidControllerState s;
-  std::memcpy(&s, state(m, d) + kControllerOffset, sizeof(s));
+  std::memcpy(static_cast<void*>(&s), state(m, d) + kControllerOffset, sizeof(s));
   return s;
 }
 
@@ -122,7 +123,7 @@ void RigidMultirotor::run_controller(const mjModel* m, mjData* d) const {
   const control::Measurement meas = measurement(m, d);
   const control::ReferenceSample ref = control::evaluate_reference(reference_, d->time);
   control::RigidControllerState s = controller_state(m, d);
-  if (controller_->step(d->time, meas, ref, s)) std::memcpy(state(m, d) + kControllerOffset, &s, sizeof(s));
+  if (controller_->step(control::step_time(d->time, m->opt.timestep), meas, ref, s)) std::memcpy(state(m, d) + kControllerOffset, &s, sizeof(s));
   if (mocap_reference_ >= 0) set_mocap_pose(d, mocap_reference_, ref.p_W, s.ref_euler_rad);
 }
 

@@ -1,4 +1,5 @@
 #include "dualhex/plugin/sensors.h"
+#include "dualhex/controller/loop_schedule.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,12 +7,13 @@
 
 namespace dualhex::plugin {
 namespace {
+using control::step_time;
+using control::tick_index;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kG0 = 9.80665;  // the datasheets' g
 
-double tick_index(double t_s, double rate_hz) { return std::floor(t_s * rate_hz + 1e-9); }
 
 std::uint64_t get_word(const RngState& s, int i) {
   return (static_cast<std::uint64_t>(s.w[2 * i]) << 32) | static_cast<std::uint64_t>(s.w[2 * i + 1]);
@@ -193,7 +195,7 @@ void SensorSuite::uwb_truth(const mjModel* m, const mjData* d, double p[3], doub
 void SensorSuite::sample_imu(const mjModel* m, const mjData* d, int k, SensorState& s, control::ImuSample* out) const {
   const ImuParams& p = config_.imu[k];
   ImuState& st = s.imu[k];
-  const double n = tick_index(d->time, p.rate_hz);
+  const double n = tick_index(step_time(d->time, m->opt.timestep), p.rate_hz);
   out->fresh = false;
   if (!(n > st.last_index)) return;
   const bool first = st.last_index < 0.0;
@@ -259,14 +261,15 @@ void SensorSuite::sample(const mjModel* m, const mjData* d, SensorState& s, cont
     s.initialized = 1.0;
     *booted = true;
   }
-  in->t_s = d->time;
+  const double t = step_time(d->time, m->opt.timestep);  // the schedule's time (loop_schedule.h)
+  in->t_s = t;
   for (int k = 0; k < 3; ++k) sample_imu(m, d, k, s, &in->imu[k]);
 
   if (*booted) {
     // The first fix: the UWB stream runs before the flight starts, so a fix is at hand at boot.
     double p[3], v[3];
     uwb_truth(m, d, p, v);
-    boot->t_s = d->time;
+    boot->t_s = t;
     for (int i = 0; i < 3; ++i) {
       boot->p_W[i] = p[i] + s.uwb.bias[i] + u.position_std_m * rng_normal(s.rng);
       boot->v_W[i] = v[i] + u.velocity_std_m_s * rng_normal(s.rng);
@@ -278,7 +281,7 @@ void SensorSuite::sample(const mjModel* m, const mjData* d, SensorState& s, cont
 
   // UWB: sample on schedule, queue, deliver after the latency.
   UwbState& us = s.uwb;
-  const double n = tick_index(d->time, u.rate_hz);
+  const double n = tick_index(t, u.rate_hz);
   if (n > us.last_index) {
     const double dt = us.last_index < 0.0 ? 1.0 / u.rate_hz : (n - us.last_index) / u.rate_hz;
     us.last_index = n;
@@ -314,7 +317,7 @@ void SensorSuite::sample(const mjModel* m, const mjData* d, SensorState& s, cont
     }
   }
   in->n_fixes = 0;
-  while (us.count > 0.0 && us.queue[0].t_s + u.latency_s <= d->time + 1e-9 && in->n_fixes < control::kMaxFixesPerStep) {
+  while (us.count > 0.0 && us.queue[0].t_s + u.latency_s <= t + 1e-9 && in->n_fixes < control::kMaxFixesPerStep) {
     control::PositionFix& f = in->fixes[in->n_fixes++];
     f.t_s = us.queue[0].t_s;
     f.p_W = control::Vec3(us.queue[0].p[0], us.queue[0].p[1], us.queue[0].p[2]);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "dualhex/controller/loop_schedule.h"
 #include "dualhex/plugin/ideal_measurement.h"
 #include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/mocap_pose.h"
@@ -17,7 +18,7 @@ using control::Vec3;
 template <class T>
 T load(const mjtNum* src) {
   T out;
-  std::memcpy(&out, src, sizeof(T));
+  std::memcpy(static_cast<void*>(&out), src, sizeof(T));  // T is trivially copyable
   return out;
 }
 template <class T>
@@ -40,6 +41,11 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
   config.number("position_rate", 0.0, 1e4, "Hz", &settings.position_rate_hz, true);
   config.number("attitude_rate", 0.0, 1e4, "Hz", &settings.attitude_rate_hz, true);
   config.number("frame_rate", 0.0, 1e4, "Hz", &settings.frame_rate_hz, true);
+  int sensing = 0;
+  double seed = 1;
+  config.choice("sensing", {"ideal", "datasheet"}, &sensing);
+  config.number("sensor_seed", 0.0, 9007199254740992.0, "(a whole number)", &seed);
+  if (config.ok() && seed != std::floor(seed)) config.number("sensor_seed", 0.0, -1.0, "(a whole number)", &seed);
   if (!config.ok()) {
     *error = config.error();
     return nullptr;
@@ -50,14 +56,139 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
     *error = config.where() + ": " + why;
     return nullptr;
   }
+  if (!p->bind_plugin_sensors(m, &why)) {
+    *error = config.where() + ": " + why;
+    return nullptr;
+  }
+  const control::VehicleParams nominal = controller_params_from_model(m, scratch, p->vehicle_);
   if (p->mode_ == ControlMode::kInternal)
-    p->controller_ = std::make_shared<control::Controller>(controller_params_from_model(m, scratch, p->vehicle_), settings);
+    p->controller_ = std::make_shared<control::Controller>(nominal, settings);
+  if (sensing == 1) {
+    SensorConfig sc;
+    sc.mode = SensingMode::kSensors;
+    sc.seed = static_cast<std::uint64_t>(seed);
+    control::EstimatorSettings es = estimator_settings_for(sc, control::EstimatorSettings{});
+    es.gravity_m_s2 = nominal.gravity_m_s2;
+    if (!p->set_sensors(m, sc, es, &why)) {
+      *error = config.where() + ": sensing=\"datasheet\": " + why;
+      return nullptr;
+    }
+  }
   return p;
 }
 
 VehiclePlugin* VehiclePlugin::of(const mjModel* m, mjData* d) { return plugin_object<VehiclePlugin>(m, d, kVehiclePluginName); }
 
 const VehiclePlugin* VehiclePlugin::of(const mjModel* m, const mjData* d) { return of(m, const_cast<mjData*>(d)); }
+
+int VehiclePlugin::sensor_size(const mjModel* m, int sensor_id) {
+  // Called by the compiler before init; an unknown name is reported by init (bind_plugin_sensors).
+  const PluginSensorInfo* info = plugin_sensor_by_name(mj_id2name(m, mjOBJ_SENSOR, sensor_id));
+  return info ? info->dim : 1;
+}
+
+bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
+  const char* sites[3] = {"imu_fuselage", "imu_top", "imu_bottom"};
+  for (int k = 0; k < 3; ++k) imu_site_[k] = mj_name2id(m, mjOBJ_SITE, sites[k]);
+  n_plugin_sensors_ = 0;
+  for (int i = 0; i < m->nsensor; ++i) {
+    if (m->sensor_plugin[i] != instance_) continue;
+    const char* name = mj_id2name(m, mjOBJ_SENSOR, i);
+    const PluginSensorInfo* info = plugin_sensor_by_name(name);
+    if (!info) {
+      std::string allowed;
+      for (const PluginSensorInfo& s : kPluginSensors) allowed += (allowed.empty() ? "" : ", ") + std::string(s.name);
+      *error = "sensor '" + std::string(name ? name : "(unnamed)") + "': unknown plugin sensor; allowed names: " + allowed;
+      return false;
+    }
+    for (int j = 0; j < n_plugin_sensors_; ++j)
+      if (plugin_sensors_[j].kind == info->kind) {
+        *error = "sensor '" + std::string(name) + "' is declared twice";
+        return false;
+      }
+    const bool imu = info->kind <= PluginSensorKind::kBottomAccel, uwb = info->kind <= PluginSensorKind::kUwbVelocity;
+    const int site = imu ? imu_site_[static_cast<int>(info->kind) / 2] : imu_site_[0];
+    if ((imu || uwb) && site < 0) {
+      *error = "sensor '" + std::string(name) + "' needs its site (imu_fuselage, imu_top, imu_bottom)";
+      return false;
+    }
+    plugin_sensors_[n_plugin_sensors_++] = BoundPluginSensor{info->kind, m->sensor_adr[i]};
+  }
+  return true;
+}
+
+void VehiclePlugin::compute_sensors(const mjModel* m, mjData* d) const {
+  if (n_plugin_sensors_ == 0) return;
+  const SensorState ss = sensors_enabled_ ? sensor_state(m, d) : SensorState{};
+  const control::Measurement est = estimate(m, d);
+  for (int j = 0; j < n_plugin_sensors_; ++j) {
+    const BoundPluginSensor& s = plugin_sensors_[j];
+    mjtNum* out = d->sensordata + s.adr;
+    const int k = static_cast<int>(s.kind) / 2;  // IMU 0..2
+    switch (s.kind) {
+      case PluginSensorKind::kFuselageGyro:
+      case PluginSensorKind::kTopGyro:
+      case PluginSensorKind::kBottomGyro:
+        if (sensors_enabled_) {
+          for (int i = 0; i < 3; ++i) out[i] = ss.imu[k].gyro[i];
+        } else {
+          mjtNum v[6];
+          mj_objectVelocity(m, d, mjOBJ_SITE, imu_site_[k], v, 1);
+          for (int i = 0; i < 3; ++i) out[i] = v[i];
+        }
+        break;
+      case PluginSensorKind::kFuselageAccel:
+      case PluginSensorKind::kTopAccel:
+      case PluginSensorKind::kBottomAccel:
+        if (sensors_enabled_) {
+          for (int i = 0; i < 3; ++i) out[i] = ss.imu[k].accel[i];
+        } else {
+          // Specific force in the site's axes, as MuJoCo's accelerometer (cacc includes -g).
+          if (!d->flg_rnepost) mj_rnePostConstraint(m, d);
+          mjtNum a[6];
+          mj_objectAcceleration(m, d, mjOBJ_SITE, imu_site_[k], a, 1);
+          for (int i = 0; i < 3; ++i) out[i] = a[3 + i];
+        }
+        break;
+      case PluginSensorKind::kUwbPosition:
+        for (int i = 0; i < 3; ++i) out[i] = sensors_enabled_ ? ss.uwb.last_p[i] : d->site_xpos[3 * imu_site_[0] + i];
+        break;
+      case PluginSensorKind::kUwbVelocity:
+        if (sensors_enabled_) {
+          for (int i = 0; i < 3; ++i) out[i] = ss.uwb.last_v[i];
+        } else {
+          mjtNum v[6];
+          mj_objectVelocity(m, d, mjOBJ_SITE, imu_site_[0], v, 0);
+          for (int i = 0; i < 3; ++i) out[i] = v[3 + i];
+        }
+        break;
+      case PluginSensorKind::kEstimatePosition:
+        for (int i = 0; i < 3; ++i) out[i] = est.p_W[i];
+        break;
+      case PluginSensorKind::kEstimateVelocity:
+        for (int i = 0; i < 3; ++i) out[i] = est.v_W[i];
+        break;
+      case PluginSensorKind::kEstimateAttitude: {
+        const Eigen::Quaterniond q(est.R_WB);
+        out[0] = q.w(), out[1] = q.x(), out[2] = q.y(), out[3] = q.z();
+        break;
+      }
+      case PluginSensorKind::kEstimateTilts: {
+        const control::EstimatorState es = estimator_state(m, d);
+        if (sensors_enabled_ && es.initialized != 0.0) {
+          estimator_.tilts(es, out);
+        } else {
+          const FrameIds* f[2] = {&vehicle_.top, &vehicle_.bottom};
+          for (int i = 0; i < 2; ++i) {
+            out[2 * i] = d->qpos[f[i]->roll_qpos];
+            out[2 * i + 1] = d->qpos[f[i]->pitch_qpos];
+          }
+        }
+        break;
+      }
+    }
+  }
+}
 
 void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> controller) {
   controller_ = std::move(controller);
@@ -179,12 +310,14 @@ void VehiclePlugin::run_controller(const mjModel* m, mjData* d) const {
     return;
   }
   control::ControllerState s = controller_state(m, d);
-  // A second call at one instant (a repeated mj_forward) would compute the measurement only to
-  // find no loop due. (Sensors mode keeps its own idempotent sampling.)
-  if (!sensors_enabled_ && !controller_->due(d->time, s)) return;
+  // The loops are scheduled on the step's time k dt (loop_schedule.h), free of d->time's
+  // accumulated rounding. A second call at one instant (a repeated mj_forward) would compute
+  // the measurement only to find no loop due. (Sensors mode keeps its own idempotent sampling.)
+  const double t = control::step_time(d->time, m->opt.timestep);
+  if (!sensors_enabled_ && !controller_->due(t, s)) return;
   const control::Measurement meas = sensors_enabled_ ? sense(m, d) : ideal_measurement(m, d, vehicle_);
   const control::ReferenceSample ref = reference_sample(m, d);
-  if (controller_->step(d->time, meas, ref, s)) store(state(m, d) + PluginStateLayout::kController, s);
+  if (controller_->step(t, meas, ref, s)) store(state(m, d) + PluginStateLayout::kController, s);
   // The ghost shows the trajectory (the mocap body is the reference only without one).
   if (has_reference_ && vehicle_.mocap_reference >= 0)
     set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, s.ref_euler_rad);

@@ -371,3 +371,19 @@ def test_bad_config_value(tmp_path, key, value, allowed):
     print(f"\nbad config {key}={value}: {msg!r}")
     assert "plugin->init failed" in msg
     assert f"plugin 'dualhex.vehicle', instance 'dualhex': {allowed}" in msg
+
+
+def test_plugin_sensors_readable_by_name():
+    """The vehicle's sensors are plugin sensors: d.sensor(name).data in any MuJoCo program."""
+    m = load_scene()
+    d = mujoco.MjData(m)
+    d.mocap_pos[0] = HOVER
+    fly(m, d, 2.0)
+    mujoco.mj_forward(m, d)
+    # Ideal sensing (the shipped default): the BMI088 output is MuJoCo's own gyro of the same
+    # site, and the estimate is the truth the controller flies on (1e-12: same functions).
+    np.testing.assert_allclose(d.sensor("bmi088_gyro").data, d.sensor("fuselage_gyro").data, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(d.sensor("bmi088_accel").data, d.sensor("fuselage_accel").data, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(d.sensor("estimate_position").data, composite_com(m, d), rtol=0, atol=1e-12)
+    assert d.sensor("estimate_attitude").data.shape == (4,)
+    assert d.sensor("estimate_tilts").data.shape == (4,)

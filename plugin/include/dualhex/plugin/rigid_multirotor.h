@@ -57,6 +57,7 @@ class RigidMultirotor {
   const RotorSet& rotors() const { return rotors_; }
 
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
+  static constexpr bool kHasSensors = false;
   static int state_size() { return kRotorRunStateDoubles + control::kRigidControllerStateDoubles; }
   static void reset_state(mjtNum* state);
   void compute_passive(const mjModel* m, mjData* d) const;

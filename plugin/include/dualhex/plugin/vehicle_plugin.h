@@ -14,6 +14,7 @@
 //   actuator_act_dot the rotor speed dynamics, at the controller's command (internal mode) or
 //                    at d->ctrl (external mode).
 //   ACTUATOR compute thrust C_L w^2 into actuator_force (the gear adds the drag torque).
+//   SENSOR compute   (acceleration stage) the plugin sensors' outputs (plugin_sensors.h).
 //   advance          clamps the rotor speeds to [0, w_max].
 //   visualize        the thrust arrows.
 // It never writes xfrc_applied, qfrc_applied or ctrl: those stay the user's.
@@ -28,6 +29,7 @@
 #include "dualhex/controller/controller.h"
 #include "dualhex/controller/estimator.h"
 #include "dualhex/controller/reference.h"
+#include "dualhex/plugin/plugin_sensors.h"
 #include "dualhex/plugin/rotor_set.h"
 #include "dualhex/plugin/sensors.h"
 #include "dualhex/plugin/vehicle_model.h"
@@ -112,16 +114,20 @@ class VehiclePlugin {
   void commands(const mjModel* m, const mjData* d, double u[6]) const;
 
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
+  static constexpr bool kHasSensors = true;
   static int state_size() { return PluginStateLayout::kTotal; }
+  static int sensor_size(const mjModel* m, int sensor_id);
   static void reset_state(mjtNum* state);
   void compute_passive(const mjModel* m, mjData* d) const;
   void act_dot(const mjModel* m, mjData* d) const;
   void compute_actuator(const mjModel* m, mjData* d) const;
+  void compute_sensors(const mjModel* m, mjData* d) const;
   void advance(const mjModel* m, mjData* d) const;
   void visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const;
 
  private:
   VehiclePlugin() = default;
+  bool bind_plugin_sensors(const mjModel* m, std::string* error);
   mjtNum* state(const mjModel* m, mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
   const mjtNum* state(const mjModel* m, const mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
   // Runs the sensors and the estimator (idempotent at one time) and returns the estimate.
@@ -138,6 +144,9 @@ class VehiclePlugin {
   bool sensors_enabled_ = false;
   SensorSuite sensors_;
   control::Estimator estimator_;
+  std::array<BoundPluginSensor, kPluginSensors.size()> plugin_sensors_{};
+  int n_plugin_sensors_ = 0;
+  int imu_site_[3] = {-1, -1, -1};  // imu_fuselage, imu_top, imu_bottom (ideal readings)
 };
 
 }  // namespace dualhex::plugin
