@@ -333,9 +333,11 @@ TEST(DualhexModel, HingeLimitsHoldAtMaximumRotorTorque) {
   const size_t at = xml.find(freejoint);
   ASSERT_NE(at, std::string::npos);
   xml.erase(at, freejoint.size());
-  // A mechanism test: no rotors, so neither the plugin (which needs the freejoint) nor its actuators.
+  // A mechanism test: no rotors, so neither the plugin (which needs the freejoint) nor its
+  // actuators and sensors.
   Cut(xml, "<extension>", "</extension>");
   Cut(xml, "<actuator>", "</actuator>");
+  while (xml.find("instance=\"dualhex\"") != std::string::npos) Cut(xml, "<plugin name=", "instance=\"dualhex\"/>");
   ModelPtr m = LoadModelFromString(xml, "dualhex_fixed.xml");
   ASSERT_NE(m, nullptr);
   ASSERT_EQ(m->nv, 4);  // four hinges, fuselage welded
