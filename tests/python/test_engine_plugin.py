@@ -387,3 +387,32 @@ def test_plugin_sensors_readable_by_name():
     np.testing.assert_allclose(d.sensor("estimate_position").data, composite_com(m, d), rtol=0, atol=1e-12)
     assert d.sensor("estimate_attitude").data.shape == (4,)
     assert d.sensor("estimate_tilts").data.shape == (4,)
+
+
+def ramp_lag(feedforward):
+    """The mocap reference moves along x at 0.3 m/s for 4 s; returns |CoM - reference| at the
+    end, with or without the velocity feedforward written into plugin_state."""
+    m = load_scene()
+    d = mujoco.MjData(m)
+    d.mocap_pos[0] = HOVER
+    fly(m, d, 6.0)
+    ff = m.plugin_stateadr[0] + 24  # PluginStateLayout::kFeedforward: v_W, a_W, Euler rates, accelerations
+    speed = 0.3
+    for _ in range(steps(4.0)):
+        d.mocap_pos[0] += [speed * DT, 0.0, 0.0]
+        if feedforward:
+            d.plugin_state[ff:ff + 3] = [speed, 0.0, 0.0]
+        mujoco.mj_step(m, d)
+    return float(np.linalg.norm(composite_com(m, d) - d.mocap_pos[0]))
+
+
+def test_reference_feedforward_array():
+    """The feedforward array is read: with the ramp's velocity fed forward the vehicle keeps up
+    with the moving ghost; without it, it lags (the position loop's P gain, 3/s, plus the
+    velocity PI's integral, leaves a lag of order v / 3 s^-1 = 0.1 m at first)."""
+    with_ff, without_ff = ramp_lag(True), ramp_lag(False)
+    print(f"\nramp 0.3 m/s, 4 s: lag {with_ff * 1e3:.3f} mm with feedforward, {without_ff * 1e3:.3f} mm without")
+    # Measured on MuJoCo 4.0.1: 0.316 mm with, 99.5 mm without. Bounds at about 3x and 1/2 of
+    # those: a lost feedforward, or one read from the wrong place, fails.
+    assert with_ff < 1e-3
+    assert without_ff > 0.05
