@@ -11,6 +11,7 @@ add_library(dualhex_runner STATIC
   runner/sweep.cc
   runner/batch.cc
   runner/flight_monitor.cc
+  runner/flight_core.cc
   runner/model_loader.cc
   runner/mujoco_errors.cc
 )

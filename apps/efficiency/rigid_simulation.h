@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "dualhex/plugin/rigid_multirotor.h"
+#include "runner/flight_core.h"
 #include "runner/scenario.h"
 
 namespace dualhex::efficiency {
@@ -41,6 +42,7 @@ class RigidSimulation {
  private:
   RigidSimulation() = default;
   void set_initial_state();
+  runner::FreeRoot root() const;
   runner::Scenario sc_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;

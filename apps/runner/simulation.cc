@@ -1,4 +1,5 @@
 #include "runner/simulation.h"
+#include "runner/flight_core.h"
 #include "runner/model_loader.h"
 
 #include <cmath>
@@ -15,8 +16,6 @@ using control::Mat3;
 using control::Vec3;
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
-constexpr double kMaxSpeed_m_s = 100.0;   // beyond this the vehicle is lost, not flying
-constexpr double kMaxDistance_m = 1e4;
 }  // namespace
 
 std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVariant variant, std::string* error) {
@@ -80,29 +79,7 @@ void Simulation::set_initial_state() {
     run.fault_time_s[f.rotor - 1] = f.t_start_s;
     run.fault_thrust_scale[f.rotor - 1] = f.thrust_scale;
   }
-  const Eigen::Quaterniond q(control::rotation_from_euler_zyx(sc_.initial_euler_rad.x(), sc_.initial_euler_rad.y(),
-                                                              sc_.initial_euler_rad.z()));
-  double* qpos = d_->qpos + v.root_qpos;
-  qpos[3] = q.w(); qpos[4] = q.x(); qpos[5] = q.y(); qpos[6] = q.z();
-  for (int k = 0; k < 3; ++k) qpos[k] = 0.0;
-  mj_kinematics(m_, d_);
-  mj_comPos(m_, d_);
-  // Place the composite centre of mass where the scenario says.
-  double p[3], vel[3];
-  plugin::vehicle_com_W(m_, d_, v, p, vel);
-  for (int k = 0; k < 3; ++k) qpos[k] = sc_.initial_position_W[k] - p[k];
-  if (sc_.start_on_ground) {
-    // Lowest point of the vehicle's colliding geoms (the feet) just touching z = 0.
-    mj_kinematics(m_, d_);
-    double lowest = 1e9;
-    for (int g = 0; g < m_->ngeom; ++g) {
-      if (m_->body_rootid[m_->geom_bodyid[g]] != v.fuselage_body || m_->geom_contype[g] == 0) continue;
-      lowest = std::fmin(lowest, d_->geom_xpos[3 * g + 2] - m_->geom_rbound[g]);
-    }
-    if (lowest < 1e9) qpos[2] -= lowest;
-  }
-  double* qvel = d_->qvel + v.root_dof;
-  for (int k = 0; k < 3; ++k) qvel[k] = sc_.initial_velocity_W[k];
+  place_vehicle(m_, d_, root(), sc_);
   if (!sc_.start_on_ground && sc_.start_rotors_at_hover) {
     const control::VehicleParams& pn = controller_->params();
     const double w_hover = std::sqrt(pn.mass_kg * pn.gravity_m_s2 / 6.0 / pn.C_L);
@@ -111,66 +88,27 @@ void Simulation::set_initial_state() {
   mj_forward(m_, d_);
 }
 
-void Simulation::apply_pushes() {
-  const int b = plugin_->vehicle().fuselage_body;
-  double* xfrc = d_->xfrc_applied + 6 * b;
-  for (int k = 0; k < 6; ++k) xfrc[k] = 0.0;
-  for (const Push& push : sc_.pushes) {
-    if (d_->time + 1e-12 >= push.t_start_s && d_->time + 1e-12 < push.t_start_s + push.duration_s) {
-      for (int k = 0; k < 3; ++k) {
-        xfrc[k] += push.force_W_N[k];
-        xfrc[3 + k] += push.torque_W_Nm[k];
-      }
-    }
-  }
-}
-
-bool Simulation::check_divergence(double t_step_start_s) {
-  auto finite = [](const double* x, int n) {
-    for (int i = 0; i < n; ++i) if (!std::isfinite(x[i])) return false;
-    return true;
-  };
-  std::string cause;
-  if (d_->warning[mjWARN_BADQACC].number > 0) cause = "MuJoCo reported a bad qacc (it resets the state; stopped instead)";
-  else if (d_->warning[mjWARN_BADQPOS].number > 0 || d_->warning[mjWARN_BADQVEL].number > 0)
-    cause = "MuJoCo reported a bad qpos/qvel";
-  else if (!finite(d_->qpos, m_->nq) || !finite(d_->qvel, m_->nv) || !finite(d_->act, m_->na))
-    cause = "NaN or inf in the state";
-  else {
-    const plugin::VehicleModel& v = plugin_->vehicle();
-    const double* vel = d_->qvel + v.root_dof;
-    const double* pos = d_->qpos + v.root_qpos;
-    if (std::sqrt(vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]) > kMaxSpeed_m_s)
-      cause = "speed above " + std::to_string(int(kMaxSpeed_m_s)) + " m/s";
-    else if (std::fabs(pos[0]) > kMaxDistance_m || std::fabs(pos[1]) > kMaxDistance_m || std::fabs(pos[2]) > kMaxDistance_m)
-      cause = "position beyond 10 km";
-  }
-  if (cause.empty()) return true;
-  // MuJoCo answers a bad state by resetting mjData (time 0) and stepping on: report the time
-  // of the step that went wrong, not the reset one.
-  divergence_ = Divergence{t_step_start_s, cause};
-  return false;
+FreeRoot Simulation::root() const {
+  const plugin::VehicleModel& v = plugin_->vehicle();
+  return FreeRoot{v.fuselage_body, v.root_qpos, v.root_dof};
 }
 
 bool Simulation::step() {
   if (divergence_) return false;
-  apply_pushes();
+  apply_pushes(d_, plugin_->vehicle().fuselage_body, sc_.pushes);
   const double t0 = d_->time;
-  try {
-    mj_step(m_, d_);
-  } catch (const runner::MujocoError& e) {
-    divergence_ = Divergence{t0, e.what()};
-    return false;
-  }
-  return check_divergence(t0);
+  std::string cause = guarded_step(m_, d_);
+  if (cause.empty()) cause = divergence_cause(m_, d_, root());
+  if (cause.empty()) return true;
+  // MuJoCo answers a bad state by resetting mjData (time 0) and stepping on: report the time
+  // of the step that went wrong, not the reset one.
+  divergence_ = Divergence{t0, cause};
+  return false;
 }
 
 Sample Simulation::sample() {
-  try {
-    mj_forward(m_, d_);
-  } catch (const runner::MujocoError& e) {
-    if (!divergence_) divergence_ = Divergence{d_->time, e.what()};
-  }
+  const std::string error = guarded_forward(m_, d_);
+  if (!error.empty() && !divergence_) divergence_ = Divergence{d_->time, error};
   const plugin::VehicleModel& v = plugin_->vehicle();
   const control::Measurement truth = plugin::ideal_measurement(m_, d_, v);
   const control::ControllerState cs = plugin_->controller_state(m_, d_);

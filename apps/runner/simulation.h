@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "dualhex/plugin/vehicle_plugin.h"
+#include "runner/flight_core.h"
 #include "runner/scenario.h"
 
 namespace dualhex::runner {
@@ -68,8 +69,7 @@ class Simulation {
  private:
   Simulation() = default;
   void set_initial_state();
-  void apply_pushes();
-  bool check_divergence(double t_step_start_s);
+  FreeRoot root() const;
 
   Scenario sc_;
   VehicleVariant variant_ = VehicleVariant::kNominal;
