@@ -18,3 +18,5 @@ target_link_libraries(dualhex_controller PUBLIC Eigen3::Eigen)
 target_compile_definitions(dualhex_controller PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=0)
 # Issue 8 (efficiency): rotor power model, general allocation, rigid-multirotor controller.
 target_sources(dualhex_controller PRIVATE src/power_model.cc src/general_allocation.cc src/rigid_controller.cc)
+# The gain table by name (scenarios, sweeps, the plugin's config keys).
+target_sources(dualhex_controller PRIVATE src/settings_fields.cc)

@@ -100,7 +100,8 @@ rm -rf "$WORK/timestep"
 # --- 5. Report --------------------------------------------------------------------
 load_end="$(loadavg)"
 cpu_model="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
-mujoco="$(dpkg-query -W -f='${Version}' libmujoco-dev 2>/dev/null || echo unknown)"
+# The MuJoCo the build uses: the wheel in .venv (not Debian's package, which may be installed too).
+mujoco="$("$ROOT/.venv/bin/python" -c 'import mujoco; print(mujoco.__version__)' 2>/dev/null || echo unknown)"
 commit="$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 if [[ -n "$(git -C "$ROOT" status --porcelain 2>/dev/null)" ]]; then commit="$commit+dirty"; fi
 cat >"$WORK/machine.json" <<EOF

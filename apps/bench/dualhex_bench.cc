@@ -122,21 +122,36 @@ void set_step_counters(benchmark::State& state, long steps, double wall_s, doubl
 }
 
 // ---------------------------------------------------------------------------------------
-// The limit: MuJoCo's own step of the same compiled model, no plugin, constant rotor commands.
+// The limit: MuJoCo's own step of the same mechanism, no plugin.
 //
-// Without the plugin the callbacks are absent, so MuJoCo gives the user actuators zero
-// force and zero activation rate (the rotors "spin" at the hover speed held in act and push
-// nothing): the vehicle falls. Airborne, the state is put back every 250 steps (0.25 s, a
-// 0.3 m drop: no contact is ever made, as in hover); standing, it simply stands.
-// MuJoCo's callbacks are process-global: they are taken out for this case and put back.
-struct CallbacksOff {
-  mjfAct act_dyn = mjcb_act_dyn;
-  mjfAct act_gain = mjcb_act_gain;
-  mjfGeneric passive = mjcb_passive;
-  mjfGeneric control = mjcb_control;
-  CallbacksOff() { mjcb_act_dyn = nullptr; mjcb_act_gain = nullptr; mjcb_passive = nullptr; mjcb_control = nullptr; }
-  ~CallbacksOff() { mjcb_act_dyn = act_dyn; mjcb_act_gain = act_gain; mjcb_passive = passive; mjcb_control = control; }
-};
+// The scene with dualhex.vehicle taken out (its <extension>, the rotor actuators and the plugin
+// sensors): the same bodies, joints, geoms and native sensors, and nothing pushes, so the
+// vehicle falls. Airborne, the state is put back every 250 steps (0.25 s, a 0.3 m drop: no
+// contact is ever made, as in hover); standing, it simply stands. This is what "bare" meant on
+// MuJoCo 2.2.2 (callbacks off), so the two MuJoCo versions compare like for like.
+std::string text_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+void cut(std::string& xml, const std::string& begin, const std::string& end) {
+  const size_t a = xml.find(begin);
+  const size_t b = a == std::string::npos ? a : xml.find(end, a);
+  if (b != std::string::npos) xml.erase(a, b + end.size() - a);
+}
+mjModel* load_bare_model(char* error, int error_size) {
+  std::string vehicle = text_of(kSource + "/models/dualhex.xml");
+  cut(vehicle, "<extension>", "</extension>");
+  cut(vehicle, "<actuator>", "</actuator>");
+  while (vehicle.find("instance=\"dualhex\"") != std::string::npos) cut(vehicle, "<plugin name=", "instance=\"dualhex\"/>");
+  const std::string scene = text_of(kScene);
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  mj_addBufferVFS(&vfs, "scene.xml", scene.data(), static_cast<int>(scene.size()));
+  mj_addBufferVFS(&vfs, "dualhex.xml", vehicle.data(), static_cast<int>(vehicle.size()));
+  mjModel* m = mj_loadXML("scene.xml", &vfs, error, error_size);
+  mj_deleteVFS(&vfs);
+  return m;
+}
 
 void BM_BareStep(benchmark::State& state) {
   const Pose pose = static_cast<Pose>(state.range(0));
@@ -144,7 +159,7 @@ void BM_BareStep(benchmark::State& state) {
   std::unique_ptr<Simulation> ref = make_sim(hold_scenario(pose), state);
   if (!ref) return;
   char buf[1000] = "";
-  mjModel* m = mj_loadXML(kScene.c_str(), nullptr, buf, sizeof(buf));
+  mjModel* m = load_bare_model(buf, sizeof(buf));
   if (!m) {
     state.SkipWithError(buf);
     return;
@@ -155,13 +170,8 @@ void BM_BareStep(benchmark::State& state) {
   const mjData* r = ref->data();
   mju_copy(d0->qpos, r->qpos, m->nq);
   mju_copy(d0->qvel, r->qvel, m->nv);
-  mju_copy(d0->act, r->act, m->na);
-  mju_copy(d0->ctrl, r->ctrl, m->nu);  // constant commands
-  for (int i = 0; i < m->nu; ++i)
-    if (d0->ctrl[i] == 0.0) d0->ctrl[i] = 0.5;
   ref.reset();
   {
-    CallbacksOff off;
     mj_forward(m, d0);
     mj_copyData(d, m, d0);
     const int reset_every = pose == Pose::kHover ? 250 : 1 << 30;
@@ -173,7 +183,6 @@ void BM_BareStep(benchmark::State& state) {
         since = 0;
         mju_copy(d->qpos, d0->qpos, m->nq);
         mju_copy(d->qvel, d0->qvel, m->nv);
-        mju_copy(d->act, d0->act, m->na);
         d->time = 0.0;
       }
       mj_step(m, d);
@@ -254,7 +263,7 @@ void BM_PairedRatio(benchmark::State& state) {
   if (!sim) return;
   for (int k = 0; k < 1000; ++k) sim->step();
   char buf[1000] = "";
-  mjModel* m = mj_loadXML(kScene.c_str(), nullptr, buf, sizeof(buf));
+  mjModel* m = load_bare_model(buf, sizeof(buf));
   if (!m) {
     state.SkipWithError(buf);
     return;
@@ -267,21 +276,13 @@ void BM_PairedRatio(benchmark::State& state) {
     const mjData* r = ref->data();
     mju_copy(d0->qpos, r->qpos, m->nq);
     mju_copy(d0->qvel, r->qvel, m->nv);
-    mju_copy(d0->act, r->act, m->na);
-    mju_copy(d0->ctrl, r->ctrl, m->nu);
-    for (int i = 0; i < m->nu; ++i)
-      if (d0->ctrl[i] == 0.0) d0->ctrl[i] = 0.5;
   }
-  {
-    CallbacksOff off;
-    mj_forward(m, d0);
-  }
+  mj_forward(m, d0);
   constexpr int kBlock = 250;
   double bare_s = 0.0, closed_s = 0.0;
   long blocks = 0;
   for (auto _ : state) {
     {
-      CallbacksOff off;
       mj_copyData(d, m, d0);  // airborne: back to the start before it falls far; standing: no change
       const double c0 = thread_cpu_s();
       for (int k = 0; k < kBlock; ++k) mj_step(m, d);

@@ -50,85 +50,6 @@ constexpr double kMaxSteps = 1e8;
 Range range_of(const GainField& f) { return Range{f.min, f.max, f.min_exclusive, false, f.unit}; }
 
 // ---------------------------------------------------------------------------------------
-// The gain table: one row per tunable number, used by the parser, set_gain and --help.
-
-struct GainEntry {
-  GainField field;
-  std::function<void(ControllerSettings&, double)> set;
-};
-
-const std::vector<GainEntry>& gain_table() {
-  static const std::vector<GainEntry> table = [] {
-    std::vector<GainEntry> t;
-    using Setter = std::function<void(ControllerSettings&, double)>;
-    auto add = [&t](const std::string& name, double lo, double hi, const std::string& unit, bool min_exclusive,
-                    bool integer, Setter set) {
-      t.push_back(GainEntry{GainField{name, lo, hi, unit, min_exclusive, integer}, std::move(set)});
-    };
-    // Families of ranges (the brief): gains [0, 1e5], limits (0, 1e6], cutoff [0, 1e4] Hz.
-    auto gain = [&add](const std::string& name, const std::string& unit, Setter set) {
-      add(name, 0.0, 1e5, unit, false, false, std::move(set));
-    };
-    auto limit = [&add](const std::string& name, const std::string& unit, Setter set) {
-      add(name, 0.0, 1e6, unit, true, false, std::move(set));
-    };
-    using PidRef = std::function<PidGains&(ControllerSettings&)>;
-    auto pid = [&](const std::string& prefix, const std::string& out_unit, PidRef ref) {
-      gain(prefix + ".kp", "1/s", [ref](ControllerSettings& s, double v) { ref(s).kp = v; });
-      gain(prefix + ".ki", "1/s^2", [ref](ControllerSettings& s, double v) { ref(s).ki = v; });
-      gain(prefix + ".kd", "1", [ref](ControllerSettings& s, double v) { ref(s).kd = v; });
-      // 0 switches the derivative filter off (pid.cc), which the frame loops use by default.
-      add(prefix + ".derivative_cutoff_hz", 0.0, 1e4, "Hz (0: unfiltered)", false, false,
-          [ref](ControllerSettings& s, double v) { ref(s).derivative_cutoff_hz = v; });
-      limit(prefix + ".integral_limit", out_unit, [ref](ControllerSettings& s, double v) { ref(s).integral_limit = v; });
-      limit(prefix + ".output_limit", out_unit, [ref](ControllerSettings& s, double v) { ref(s).output_limit = v; });
-    };
-    using VecRef = std::function<Vec3&(ControllerSettings&)>;
-    auto vec3 = [&](const std::string& prefix, const std::string& unit, VecRef ref) {
-      const char* axes[3] = {"x", "y", "z"};
-      for (int i = 0; i < 3; ++i)
-        gain(prefix + "." + axes[i], unit, [ref, i](ControllerSettings& s, double v) { ref(s)[i] = v; });
-    };
-    auto flag = [&add](const std::string& name, std::function<bool&(ControllerSettings&)> ref) {
-      add(name, 0.0, 1.0, "(0 off, 1 on)", false, true, [ref](ControllerSettings& s, double v) { ref(s) = v != 0.0; });
-    };
-
-    vec3("body.kp_position", "1/s", [](ControllerSettings& s) -> Vec3& { return s.body.kp_position; });
-    limit("body.max_speed_xy", "m/s", [](ControllerSettings& s, double v) { s.body.max_speed_xy_m_s = v; });
-    limit("body.max_speed_z", "m/s", [](ControllerSettings& s, double v) { s.body.max_speed_z_m_s = v; });
-    pid("body.velocity_xy", "m/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.velocity_xy; });
-    pid("body.velocity_z", "m/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.velocity_z; });
-    vec3("body.kp_attitude", "1/s", [](ControllerSettings& s) -> Vec3& { return s.body.kp_attitude; });
-    limit("body.max_rate", "rad/s", [](ControllerSettings& s, double v) { s.body.max_rate_rad_s = v; });
-    pid("body.rate_xy", "rad/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.rate_xy; });
-    pid("body.rate_z", "rad/s^2", [](ControllerSettings& s) -> PidGains& { return s.body.rate_z; });
-    add("body.max_attitude_ref_deg", 0.0, 90.0, "deg", true, false,
-        [](ControllerSettings& s, double v) { s.body.max_attitude_ref_rad = v * kDegToRad; });
-    pid("frame.angle", "rad/s", [](ControllerSettings& s) -> PidGains& { return s.frame.angle; });
-    pid("frame.rate", "rad/s^2", [](ControllerSettings& s) -> PidGains& { return s.frame.rate; });
-    flag("frame.gyroscopic_feedforward", [](ControllerSettings& s) -> bool& { return s.frame.gyroscopic_feedforward; });
-    flag("frame.drag_feedforward", [](ControllerSettings& s) -> bool& { return s.frame.drag_feedforward; });
-    flag("frame.fuselage_feedforward", [](ControllerSettings& s) -> bool& { return s.frame.fuselage_feedforward; });
-    add("allocation.tilt_ref_limit_deg", 0.0, 20.0, "deg", true, false,
-        [](ControllerSettings& s, double v) { s.allocation.tilt_ref_limit_rad = v * kDegToRad; });
-    add("allocation.min_frame_thrust_fraction", 0.0, 0.9, "", false, false,
-        [](ControllerSettings& s, double v) { s.allocation.min_frame_thrust_fraction = v; });
-    add("allocation.joint_correction_passes", 0.0, 5.0, "", false, true,
-        [](ControllerSettings& s, double v) { s.allocation.joint_correction_passes = static_cast<int>(std::lround(v)); });
-    add("mixer.thrust_min_N", 0.0, 1.0, "N", false, false,
-        [](ControllerSettings& s, double v) { s.mixer.thrust_min_N = v; });
-    return t;
-  }();
-  return table;
-}
-
-const GainEntry* find_gain(const std::string& name) {
-  for (const GainEntry& e : gain_table())
-    if (e.field.name == name) return &e;
-  return nullptr;
-}
-
-// ---------------------------------------------------------------------------------------
 // The parser. Errors are thrown as xml::XmlError inside and caught in load_scenario.
 
 class Parser : public xml::Reader {
@@ -399,24 +320,24 @@ void Parser::parse_controller(const tinyxml2::XMLElement* e, Scenario* s) const 
     check_children(g, {});
     require(g, "name", "a name from gain_fields() (dualhex-sim --help, scenarios/README.md)");
     const std::string gname = g->Attribute("name");
-    const GainEntry* entry = find_gain(gname);
+    const GainField* entry = control::find_gain_field(gname);
     if (entry == nullptr)
       fail(g, "gain/name", "unknown gain \"" + gname + "\"", "a name from gain_fields() (dualhex-sim --help, scenarios/README.md)");
     if (seen.count(gname) != 0)
       fail(g, "gain/name", "gain \"" + gname + "\" given twice (first at line " + std::to_string(seen[gname]) + ")",
            "each gain at most once");
     seen[gname] = g->GetLineNum();
-    const Range r = range_of(entry->field);
-    std::string allowed = r.text() + (entry->field.integer ? ", whole numbers" : "");
+    const Range r = range_of(*entry);
+    std::string allowed = r.text() + (entry->integer ? ", whole numbers" : "");
     require(g, "value", allowed);
     const std::string text = trim(g->Attribute("value"));
     double v = 0.0;
     if (!parse_number(text, &v))
       fail(g, "gain/value", "\"" + text + "\" is not a finite number (gain " + gname + ")", allowed);
     if (!r.contains(v)) fail(g, "gain/value", text + " is out of range for " + gname, allowed);
-    if (entry->field.integer && v != std::floor(v))
+    if (entry->integer && v != std::floor(v))
       fail(g, "gain/value", text + " is not a whole number (gain " + gname + ")", allowed);
-    entry->set(c, v);
+    control::set_gain(c, gname, v);
     s->gain_overrides[gname] = v;
   }
 }
@@ -589,22 +510,6 @@ void Parser::parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const {
 }
 
 }  // namespace
-
-const std::vector<GainField>& gain_fields() {
-  static const std::vector<GainField> fields = [] {
-    std::vector<GainField> f;
-    for (const GainEntry& e : gain_table()) f.push_back(e.field);
-    return f;
-  }();
-  return fields;
-}
-
-bool set_gain(control::ControllerSettings& s, const std::string& name, double value) {
-  const GainEntry* e = find_gain(name);
-  if (e == nullptr) return false;
-  e->set(s, value);
-  return true;
-}
 
 bool load_scenario_text(const std::string& text, const std::string& name, Scenario* out, std::string* error) {
   std::string scratch;

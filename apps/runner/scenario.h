@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dualhex/controller/settings_fields.h"
 #include "dualhex/controller/controller.h"
 #include "dualhex/controller/reference.h"
 #include "dualhex/controller/estimator.h"
@@ -91,16 +92,9 @@ bool load_scenario(const std::string& path, Scenario* out, std::string* error);
 bool load_scenario_text(const std::string& text, const std::string& name, Scenario* out, std::string* error);
 
 // The names load_scenario accepts as controller gain overrides (e.g. "body.kp_position.x"),
-// each with its allowed range; used by --help and by the parser.
-struct GainField {
-  std::string name;
-  double min, max;
-  std::string unit;
-  bool min_exclusive = false;  // the range is (min, max] rather than [min, max]
-  bool integer = false;        // whole numbers only (0/1 for the on/off switches)
-};
-const std::vector<GainField>& gain_fields();
-// Sets a gain by name; false if the name is unknown.
-bool set_gain(control::ControllerSettings& s, const std::string& name, double value);
+// each with its allowed range: the controller's table (controller/settings_fields.h).
+using control::GainField;
+using control::gain_fields;
+using control::set_gain;
 
 }  // namespace dualhex::runner

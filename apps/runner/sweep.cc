@@ -44,12 +44,6 @@ const std::vector<ParamDef>& param_table() {
   return table;
 }
 
-const GainField* find_gain_field(const std::string& name) {
-  for (const GainField& g : gain_fields())
-    if (g.name == name) return &g;
-  return nullptr;
-}
-
 // A parameter name is valid if it is in the table or is "gain." + a controller gain.
 bool known_param(const std::string& name, xml::Range* range) {
   for (const ParamDef& d : param_table())
@@ -58,7 +52,7 @@ bool known_param(const std::string& name, xml::Range* range) {
       return true;
     }
   if (name.rfind("gain.", 0) == 0) {
-    if (const GainField* g = find_gain_field(name.substr(5))) {
+    if (const GainField* g = control::find_gain_field(name.substr(5))) {
       *range = xml::Range{g->min, g->max, g->min_exclusive, false, g->unit};
       return true;
     }
