@@ -885,6 +885,12 @@ TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
       {"gyroscopic = 2", {config("gyroscopic", "true", "2")}, "'gyroscopic'"},
       {"mode unknown", {config("mode", "internal", "autopilot")}, "allowed: internal, external"},
       {"frame rate zero", {config("frame_rate", "1000", "0")}, "'frame_rate'"},
+      {"gain out of range", {config("frame_rate", "1000", "1000\"/><config key=\"body.kp_position.x\" value=\"-1")},
+       "'body.kp_position.x' = -1 is out of range; allowed: [0, 100000] 1/s"},
+      {"switch not whole", {config("frame_rate", "1000", "1000\"/><config key=\"frame.drag_feedforward\" value=\"0.5")},
+       "'frame.drag_feedforward' = 0.5 is not a whole number"},
+      {"sensing unknown", {config("sensing", "ideal", "perfect")}, "allowed: ideal, datasheet"},
+      {"seed not whole", {config("sensor_seed", "1", "1.5")}, "'sensor_seed' = 1.5 is not a whole number"},
       {"unknown config key", {config("tau_esc", "0.006", "0.006\"/><config key=\"tau_escc\" value=\"1")}, "tau_escc"},
       {"rotor site renamed",
        {{"<site name=\"rotor3\"", "<site name=\"rotorX\""}, {"site=\"rotor3\"", "site=\"rotorX\""}},
@@ -984,6 +990,25 @@ TEST(PluginSensors, DatasheetReadingsAreTheSensorModelsSamples) {
   // 1 m within 0.2 m on its estimate.
   EXPECT_GT(MaxDiff(Sensor(*s, "bmi088_gyro"), Sensor(*s, "fuselage_gyro"), 3), 1e-4);
   EXPECT_NEAR(Sensor(*s, "estimate_position")[2], 1.0, 0.2);
+}
+
+// The controller's gains are config keys of the instance, by their names in the gain table.
+TEST(PluginConfig, GainsAreConfigKeys) {
+  std::string xml = ReadSourceFile("models/dualhex.xml");
+  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
+  ASSERT_NE(xml.find(anchor), std::string::npos);
+  xml.insert(xml.find(anchor) + anchor.size(),
+             "<config key=\"body.kp_position.x\" value=\"4.5\"/><config key=\"frame.drag_feedforward\" value=\"0\"/>");
+  ModelPtr m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
+  ASSERT_NE(m, nullptr);
+  DataPtr d = MakeData(m.get());
+  const plugin::VehiclePlugin* p = plugin::VehiclePlugin::of(m.get(), d.get());
+  ASSERT_NE(p, nullptr);
+  ASSERT_NE(p->controller(), nullptr);
+  EXPECT_EQ(p->controller()->settings().body.kp_position.x(), 4.5);
+  EXPECT_EQ(p->controller()->settings().body.kp_position.y(), control::ControllerSettings{}.body.kp_position.y());
+  EXPECT_FALSE(p->controller()->settings().frame.drag_feedforward);
+  EXPECT_TRUE(control::ControllerSettings{}.frame.drag_feedforward);  // not vacuous
 }
 
 // A sensor of the instance with a name the plugin does not know: the load fails naming it

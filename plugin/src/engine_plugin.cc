@@ -4,7 +4,11 @@
 
 #include <exception>
 #include <memory>
+#include <iterator>
 #include <string>
+#include <vector>
+
+#include "dualhex/controller/settings_fields.h"
 
 #include "dualhex/plugin/rigid_multirotor.h"
 #include "dualhex/plugin/vehicle_plugin.h"
@@ -13,13 +17,25 @@ namespace dualhex::plugin {
 namespace {
 
 // The config keys: plugin/README.md documents each with unit, default and range. MuJoCo's
-// compiler rejects any other key of an instance, naming it.
+// compiler rejects any other key of an instance, naming it. The vehicle also takes every
+// controller gain by its name in control::gain_fields() (vehicle_keys() below).
 const char* const kVehicleKeys[] = {"mode",          "thrust_coefficient", "omega_max",  "tau_up",
                                     "tau_down",      "tau_esc",            "rotor_inertia", "gyroscopic",
                                     "position_rate", "attitude_rate",      "frame_rate", "sensing",
                                     "sensor_seed"};
 const char* const kRigidKeys[] = {"thrust_coefficient", "omega_max",     "tau_up",    "tau_down",
                                   "tau_esc",            "rotor_inertia", "gyroscopic"};
+
+// The vehicle's keys: the fixed ones, then the gains' names (stored for the process: MuJoCo
+// keeps the pointers).
+const std::vector<const char*>& vehicle_keys() {
+  static const std::vector<const char*> keys = [] {
+    std::vector<const char*> k(std::begin(kVehicleKeys), std::end(kVehicleKeys));
+    for (const control::GainField& g : control::gain_fields()) k.push_back(g.name.c_str());
+    return k;
+  }();
+  return keys;
+}
 
 template <class P>
 P* object(const mjData* d, int instance) {
@@ -73,12 +89,11 @@ struct Glue {
     object<P>(d, instance)->visualize(m, d, opt, scn);
   }
 
-  template <size_t N>
-  static void register_as(const char* name, const char* const (&keys)[N]) {
+  static void register_as(const char* name, const char* const* keys, int nkeys) {
     mjpPlugin p;
     mjp_defaultPlugin(&p);
     p.name = name;
-    p.nattribute = static_cast<int>(N);
+    p.nattribute = nkeys;
     p.attributes = keys;
     p.capabilityflags = mjPLUGIN_ACTUATOR | mjPLUGIN_PASSIVE;
     if constexpr (P::kHasSensors) {
@@ -104,8 +119,9 @@ struct Glue {
 }  // namespace
 
 void register_engine_plugins() {
-  Glue<VehiclePlugin>::register_as(kVehiclePluginName, kVehicleKeys);
-  Glue<RigidMultirotor>::register_as(kRigidPluginName, kRigidKeys);
+  const std::vector<const char*>& keys = vehicle_keys();
+  Glue<VehiclePlugin>::register_as(kVehiclePluginName, keys.data(), static_cast<int>(keys.size()));
+  Glue<RigidMultirotor>::register_as(kRigidPluginName, kRigidKeys, static_cast<int>(std::size(kRigidKeys)));
 }
 
 int find_plugin_instance(const mjModel* m, const char* plugin_name) {

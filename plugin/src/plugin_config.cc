@@ -50,6 +50,18 @@ bool ConfigReader::number(const char* key, double lo, double hi, const char* uni
   return true;
 }
 
+bool ConfigReader::whole_number(const char* key, double lo, double hi, const char* unit, double* out) {
+  const char* text = mj_getPluginConfig(m_, instance_, key);
+  if (!text || !*text) return true;
+  double v = *out;
+  if (!number(key, lo, hi, unit, &v)) return false;
+  if (v != std::floor(v))
+    return fail(std::string("config key '") + key + "' = " + mj_getPluginConfig(m_, instance_, key) +
+                " is not a whole number; allowed: [" + fmt(lo) + ", " + fmt(hi) + "], whole numbers");
+  *out = v;
+  return true;
+}
+
 bool ConfigReader::boolean(const char* key, bool* out) {
   const char* text = mj_getPluginConfig(m_, instance_, key);
   if (!text || !*text) return true;

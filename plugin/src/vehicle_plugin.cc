@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "dualhex/controller/loop_schedule.h"
+#include "dualhex/controller/settings_fields.h"
 #include "dualhex/plugin/ideal_measurement.h"
 #include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/mocap_pose.h"
@@ -41,11 +42,18 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
   config.number("position_rate", 0.0, 1e4, "Hz", &settings.position_rate_hz, true);
   config.number("attitude_rate", 0.0, 1e4, "Hz", &settings.attitude_rate_hz, true);
   config.number("frame_rate", 0.0, 1e4, "Hz", &settings.frame_rate_hz, true);
+  // Every controller gain by its name (controller/settings_fields.h), with its range.
+  for (const control::GainField& g : control::gain_fields()) {
+    double v = std::nan("");
+    const bool ok = g.integer ? config.whole_number(g.name.c_str(), g.min, g.max, g.unit.c_str(), &v)
+                              : config.number(g.name.c_str(), g.min, g.max, g.unit.c_str(), &v, g.min_exclusive);
+    if (!ok) break;
+    if (!std::isnan(v)) control::set_gain(settings, g.name, v);  // given in the MJCF
+  }
   int sensing = 0;
   double seed = 1;
   config.choice("sensing", {"ideal", "datasheet"}, &sensing);
-  config.number("sensor_seed", 0.0, 9007199254740992.0, "(a whole number)", &seed);
-  if (config.ok() && seed != std::floor(seed)) config.number("sensor_seed", 0.0, -1.0, "(a whole number)", &seed);
+  config.whole_number("sensor_seed", 0.0, 9007199254740992.0, "", &seed);
   if (!config.ok()) {
     *error = config.error();
     return nullptr;
