@@ -11,6 +11,7 @@
 #include "dualhex/controller/settings_fields.h"
 
 #include "dualhex/plugin/rigid_multirotor.h"
+#include "dualhex/plugin/thrust_arrows.h"
 #include "dualhex/plugin/vehicle_plugin.h"
 
 namespace dualhex::plugin {
@@ -72,21 +73,35 @@ struct Glue {
     *object<P>(dest, instance) = *object<P>(src, instance);
   }
   static void reset(const mjModel*, mjtNum* state, void*, int) { P::reset_state(state); }
+  // The rotors' part is the same for every vehicle (rotor_set.h); P supplies its controller
+  // (run_controller), the commands the rotors follow, and the per-run rotor settings.
   static void compute(const mjModel* m, mjData* d, int instance, int capability) {
-    if (capability == mjPLUGIN_PASSIVE) object<P>(d, instance)->compute_passive(m, d);
-    else if (capability == mjPLUGIN_ACTUATOR) object<P>(d, instance)->compute_actuator(m, d);
-    else if constexpr (P::kHasSensors) {
-      if (capability == mjPLUGIN_SENSOR) object<P>(d, instance)->compute_sensors(m, d);
+    const P* p = object<P>(d, instance);
+    if (capability == mjPLUGIN_PASSIVE) {
+      // The controller first: the spin-up reaction needs this instant's command.
+      p->run_controller(m, d);
+      double u[kMaxRotors];
+      p->commands(m, d, u);
+      p->rotors().apply_reactions(m, d, u, p->rotor_run(m, d));
+    } else if (capability == mjPLUGIN_ACTUATOR) {
+      p->rotors().thrust(d, p->rotor_run(m, d));
+    } else if constexpr (P::kHasSensors) {
+      if (capability == mjPLUGIN_SENSOR) p->compute_sensors(m, d);
     }
   }
   static int nsensordata(const mjModel* m, int, int sensor_id) {
     if constexpr (P::kHasSensors) return P::sensor_size(m, sensor_id);
     return 0;
   }
-  static void act_dot(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->act_dot(m, d); }
-  static void advance(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->advance(m, d); }
+  static void act_dot(const mjModel* m, mjData* d, int instance) {
+    const P* p = object<P>(d, instance);
+    double u[kMaxRotors];
+    p->commands(m, d, u);
+    p->rotors().act_dot(d, u, p->rotor_run(m, d));
+  }
+  static void advance(const mjModel*, mjData* d, int instance) { object<P>(d, instance)->rotors().clamp_speeds(d); }
   static void visualize(const mjModel* m, mjData* d, const mjvOption* opt, mjvScene* scn, int instance) {
-    object<P>(d, instance)->visualize(m, d, opt, scn);
+    add_thrust_arrows(m, d, object<P>(d, instance)->rotors(), opt, scn);
   }
 
   static void register_as(const char* name, const char* const* keys, int nkeys) {

@@ -8,7 +8,6 @@
 #include "dualhex/controller/loop_schedule.h"
 #include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/mocap_pose.h"
-#include "dualhex/plugin/thrust_arrows.h"
 
 namespace dualhex::plugin {
 namespace {
@@ -125,25 +124,6 @@ void RigidMultirotor::run_controller(const mjModel* m, mjData* d) const {
   control::RigidControllerState s = controller_state(m, d);
   if (controller_->step(control::step_time(d->time, m->opt.timestep), meas, ref, s)) std::memcpy(state(m, d) + kControllerOffset, &s, sizeof(s));
   if (mocap_reference_ >= 0) set_mocap_pose(d, mocap_reference_, ref.p_W, s.ref_euler_rad);
-}
-
-void RigidMultirotor::compute_passive(const mjModel* m, mjData* d) const {
-  run_controller(m, d);  // first, as VehiclePlugin: the spin-up reaction needs this instant's command
-  double u[kMaxRotors];
-  commands(m, d, u);
-  rotors_.apply_reactions(m, d, u, rotor_run(m, d));
-}
-
-void RigidMultirotor::act_dot(const mjModel* m, mjData* d) const {
-  double u[kMaxRotors];
-  commands(m, d, u);
-  rotors_.act_dot(d, u, rotor_run(m, d));
-}
-
-void RigidMultirotor::compute_actuator(const mjModel* m, mjData* d) const { rotors_.thrust(d, rotor_run(m, d)); }
-void RigidMultirotor::advance(const mjModel*, mjData* d) const { rotors_.clamp_speeds(d); }
-void RigidMultirotor::visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const {
-  add_thrust_arrows(m, d, rotors_, opt, scn);
 }
 
 }  // namespace dualhex::plugin

@@ -10,7 +10,6 @@
 #include "dualhex/plugin/ideal_measurement.h"
 #include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/mocap_pose.h"
-#include "dualhex/plugin/thrust_arrows.h"
 
 namespace dualhex::plugin {
 namespace {
@@ -329,29 +328,6 @@ void VehiclePlugin::run_controller(const mjModel* m, mjData* d) const {
   // The ghost shows the trajectory (the mocap body is the reference only without one).
   if (has_reference_ && vehicle_.mocap_reference >= 0)
     set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, s.ref_euler_rad);
-}
-
-void VehiclePlugin::compute_passive(const mjModel* m, mjData* d) const {
-  // The controller runs first, here: the spin-up reaction below needs this instant's command.
-  // Position and velocity stages are complete at this point, which is all the controller reads.
-  run_controller(m, d);
-  double u[6];
-  commands(m, d, u);
-  rotors_.apply_reactions(m, d, u, rotor_run(m, d));
-}
-
-void VehiclePlugin::act_dot(const mjModel* m, mjData* d) const {
-  double u[6];
-  commands(m, d, u);
-  rotors_.act_dot(d, u, rotor_run(m, d));
-}
-
-void VehiclePlugin::compute_actuator(const mjModel* m, mjData* d) const { rotors_.thrust(d, rotor_run(m, d)); }
-
-void VehiclePlugin::advance(const mjModel*, mjData* d) const { rotors_.clamp_speeds(d); }
-
-void VehiclePlugin::visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const {
-  add_thrust_arrows(m, d, rotors_, opt, scn);
 }
 
 }  // namespace dualhex::plugin

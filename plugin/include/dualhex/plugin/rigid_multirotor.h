@@ -60,21 +60,18 @@ class RigidMultirotor {
   static constexpr bool kHasSensors = false;
   static int state_size() { return kRotorRunStateDoubles + control::kRigidControllerStateDoubles; }
   static void reset_state(mjtNum* state);
-  void compute_passive(const mjModel* m, mjData* d) const;
-  void act_dot(const mjModel* m, mjData* d) const;
-  void compute_actuator(const mjModel* m, mjData* d) const;
-  void advance(const mjModel* m, mjData* d) const;
-  void visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const;
+  // The controller: the first part of the PASSIVE compute (the rotors' part is engine_plugin.cc's).
+  void run_controller(const mjModel* m, mjData* d) const;
+  const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const {
+    return *reinterpret_cast<const RotorRunState*>(state(m, d));
+  }
+  // The commands the rotors follow now (the controller's, or d->ctrl without one).
+  void commands(const mjModel* m, const mjData* d, double* u) const;
 
  private:
   RigidMultirotor() = default;
   mjtNum* state(const mjModel* m, mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
   const mjtNum* state(const mjModel* m, const mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
-  const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const {
-    return *reinterpret_cast<const RotorRunState*>(state(m, d));
-  }
-  void commands(const mjModel* m, const mjData* d, double* u) const;
-  void run_controller(const mjModel* m, mjData* d) const;
 
   int instance_ = -1;
   int body_ = -1, root_qpos_ = -1, root_dof_ = -1, mocap_reference_ = -1;

@@ -118,12 +118,10 @@ class VehiclePlugin {
   static int state_size() { return PluginStateLayout::kTotal; }
   static int sensor_size(const mjModel* m, int sensor_id);
   static void reset_state(mjtNum* state);
-  void compute_passive(const mjModel* m, mjData* d) const;
-  void act_dot(const mjModel* m, mjData* d) const;
-  void compute_actuator(const mjModel* m, mjData* d) const;
+  // The sensors, the estimator and the controller: the first part of the PASSIVE compute (the
+  // rotors' part, the same for every vehicle, is engine_plugin.cc's).
+  void run_controller(const mjModel* m, mjData* d) const;
   void compute_sensors(const mjModel* m, mjData* d) const;
-  void advance(const mjModel* m, mjData* d) const;
-  void visualize(const mjModel* m, const mjData* d, const mjvOption* opt, mjvScene* scn) const;
 
  private:
   VehiclePlugin() = default;
@@ -132,7 +130,6 @@ class VehiclePlugin {
   const mjtNum* state(const mjModel* m, const mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
   // Runs the sensors and the estimator (idempotent at one time) and returns the estimate.
   control::Measurement sense(const mjModel* m, mjData* d) const;
-  void run_controller(const mjModel* m, mjData* d) const;
 
   int instance_ = -1;
   ControlMode mode_ = ControlMode::kInternal;
