@@ -142,13 +142,12 @@ def test_sideways_step():
     fly(m, d, 3.0)
     err = float(np.linalg.norm(composite_com(m, d) - d.mocap_pos[0]))
     print(f"\nsideways 0.5 m step: |CoM - reference| 3 s later = {err * 1e3:.6f} mm")
-    # Issue 12 asks for 5 mm (1 % of the step) 3 s after the step; the controller as tuned gives
-    # 5.50 mm (MuJoCo 4.0.1): the cascade's slowest closed-loop pole, position P (3/s) over the
-    # velocity PI (kp 8/s, ki 8/s^2), e''' + 8 e'' + 32 e' + 24 e = 0, is a real root at
-    # -0.95/s, and the step's tail decays as exp(-0.95 t) (measured: x0.79 per 0.25 s). The
-    # bound is 6 mm, 1.1x the measured value: a regression fails, and the 5 mm item stays open
-    # in issue 12 until the position loop is retuned (or the mocap step is shaped).
-    assert err < 6e-3
+    # 5 mm (1 % of the step) 3 s after an unshaped step with no feedforward: issue 12's
+    # requirement, 2.6x the 1.92 mm measured on MuJoCo 4.0.1. The tail is set by the position
+    # cascade's slowest closed-loop pole: position P kp over the velocity PI (kv, ki) gives
+    # e''' + kv e'' + (kv kp + ki) e' + ki kp e = 0; with kp 3/s, kv 8/s it is a real root at
+    # -0.95/s for ki 8/s^2 (5.50 mm here) and about -1.5/s for ki 16/s^2, the default since.
+    assert err < 5e-3
 
 
 # --- 3. external mode ----------------------------------------------------------------------
