@@ -891,6 +891,11 @@ TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
        "'frame.drag_feedforward' = 0.5 is not a whole number"},
       {"sensing unknown", {config("sensing", "ideal", "perfect")}, "allowed: ideal, datasheet"},
       {"seed not whole", {config("sensor_seed", "1", "1.5")}, "'sensor_seed' = 1.5 is not a whole number"},
+      {"five thrust scales", {config("frame_rate", "1000", "1000\"/><config key=\"thrust_scale\" value=\"1 1 1 1 1")},
+       "'thrust_scale' has 5 numbers; allowed: 6 numbers, each in (0, 10]"},
+      {"zero time-constant scale",
+       {config("frame_rate", "1000", "1000\"/><config key=\"motor_tau_scale\" value=\"1 1 0 1 1 1")},
+       "'motor_tau_scale': 0 is out of range"},
       {"unknown config key", {config("tau_esc", "0.006", "0.006\"/><config key=\"tau_escc\" value=\"1")}, "tau_escc"},
       {"rotor site renamed",
        {{"<site name=\"rotor3\"", "<site name=\"rotorX\""}, {"site=\"rotor3\"", "site=\"rotorX\""}},
@@ -1009,6 +1014,36 @@ TEST(PluginConfig, GainsAreConfigKeys) {
   EXPECT_EQ(p->controller()->settings().body.kp_position.y(), control::ControllerSettings{}.body.kp_position.y());
   EXPECT_FALSE(p->controller()->settings().frame.drag_feedforward);
   EXPECT_TRUE(control::ControllerSettings{}.frame.drag_feedforward);  // not vacuous
+}
+
+// An imperfect vehicle declared in the MJCF: per-rotor C_L and time-constant scales are the
+// per-run state of every fresh and every reset mjData.
+TEST(PluginConfig, RotorScalesFromConfigAreThePerRunDefaults) {
+  std::string xml = VehicleXmlWith({{"mode", "external"}});
+  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
+  xml.insert(xml.find(anchor) + anchor.size(),
+             "<config key=\"thrust_scale\" value=\"1.1 1 1 1 1 0.9\"/>"
+             "<config key=\"motor_tau_scale\" value=\"2 1 1 1 1 1\"/>");
+  ModelPtr m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
+  ASSERT_NE(m, nullptr);
+  DataPtr d = MakeData(m.get());
+  const plugin::VehiclePlugin* p = plugin::VehiclePlugin::of(m.get(), d.get());
+  ASSERT_NE(p, nullptr);
+  for (int pass = 0; pass < 2; ++pass) {  // fresh, then after mj_resetData
+    SCOPED_TRACE(pass == 0 ? "fresh" : "reset");
+    EXPECT_EQ(p->rotor_run(m.get(), d.get()).thrust_scale[0], 1.1);
+    EXPECT_EQ(p->rotor_run(m.get(), d.get()).thrust_scale[5], 0.9);
+    EXPECT_EQ(p->rotor_run(m.get(), d.get()).motor_tau_scale[0], 2.0);
+    const double w = 2000.0;
+    for (int i = 0; i < 6; ++i) d->act[p->vehicle().rotor_ids[i].act_adr] = w;
+    mj_forward(m.get(), d.get());
+    const double C_L = p->vehicle().rotors[0].C_L;
+    // Thrust = scale C_L w^2: 1e-14 relative, round-off.
+    EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[0].actuator], 1.1 * C_L * w * w, 1e-14 * C_L * w * w);
+    EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[5].actuator], 0.9 * C_L * w * w, 1e-14 * C_L * w * w);
+    EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[2].actuator], C_L * w * w, 1e-14 * C_L * w * w);
+    mj_resetData(m.get(), d.get());
+  }
 }
 
 // A sensor of the instance with a name the plugin does not know: the load fails naming it

@@ -23,9 +23,10 @@ namespace {
 const char* const kVehicleKeys[] = {"mode",          "thrust_coefficient", "omega_max",  "tau_up",
                                     "tau_down",      "tau_esc",            "rotor_inertia", "gyroscopic",
                                     "position_rate", "attitude_rate",      "frame_rate", "sensing",
-                                    "sensor_seed"};
-const char* const kRigidKeys[] = {"thrust_coefficient", "omega_max",     "tau_up",    "tau_down",
-                                  "tau_esc",            "rotor_inertia", "gyroscopic"};
+                                    "sensor_seed",   "thrust_scale",       "motor_tau_scale"};
+const char* const kRigidKeys[] = {"thrust_coefficient", "omega_max",  "tau_up",       "tau_down",
+                                  "tau_esc",            "rotor_inertia", "gyroscopic", "thrust_scale",
+                                  "motor_tau_scale"};
 
 // The vehicle's keys: the fixed ones, then the gains' names (stored for the process: MuJoCo
 // keeps the pointers).
@@ -60,7 +61,7 @@ struct Glue {
       mju_warning("%s", error.c_str());
       return -1;
     }
-    P::reset_state(d->plugin_state + m->plugin_stateadr[instance]);
+    P::reset_state(d->plugin_state + m->plugin_stateadr[instance], p->rotors().config().run);
     d->plugin_data[instance] = reinterpret_cast<uintptr_t>(p.release());
     return 0;
   }
@@ -72,7 +73,11 @@ struct Glue {
   static void copy(mjData* dest, const mjModel*, const mjData* src, int instance) {
     *object<P>(dest, instance) = *object<P>(src, instance);
   }
-  static void reset(const mjModel*, mjtNum* state, void*, int) { P::reset_state(state); }
+  // plugin_data is the object (null if MuJoCo resets before init has run).
+  static void reset(const mjModel*, mjtNum* state, void* data, int) {
+    const P* p = static_cast<const P*>(data);
+    P::reset_state(state, p ? p->rotors().config().run : default_rotor_run_state());
+  }
   // The rotors' part is the same for every vehicle (rotor_set.h); P supplies its controller
   // (run_controller), the commands the rotors follow, and the per-run rotor settings.
   static void compute(const mjModel* m, mjData* d, int instance, int capability) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <vector>
 
 namespace dualhex::plugin {
 namespace {
@@ -47,6 +48,29 @@ bool ConfigReader::number(const char* key, double lo, double hi, const char* uni
   const bool in = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   if (!in) return fail(std::string("config key '") + key + "' = " + text + " is out of range; allowed: " + range);
   *out = v;
+  return true;
+}
+
+bool ConfigReader::numbers(const char* key, int n, double lo, double hi, const char* unit, double* out, bool lo_open) {
+  const char* text = mj_getPluginConfig(m_, instance_, key);
+  if (!text || !*text) return true;
+  const std::string allowed = std::to_string(n) + " numbers, each in " + (lo_open ? "(" : "[") + fmt(lo) + ", " +
+                              fmt(hi) + "]" + (unit && *unit ? std::string(" ") + unit : std::string());
+  std::istringstream in(text);
+  std::vector<double> v;
+  std::string word;
+  while (in >> word) {
+    char* end = nullptr;
+    const double x = std::strtod(word.c_str(), &end);
+    if (end == word.c_str() || *end)
+      return fail(std::string("config key '") + key + "': \"" + word + "\" is not a number; allowed: " + allowed);
+    if (!(std::isfinite(x) && (lo_open ? x > lo : x >= lo) && x <= hi))
+      return fail(std::string("config key '") + key + "': " + word + " is out of range; allowed: " + allowed);
+    v.push_back(x);
+  }
+  if (static_cast<int>(v.size()) != n)
+    return fail(std::string("config key '") + key + "' has " + std::to_string(v.size()) + " numbers; allowed: " + allowed);
+  for (int i = 0; i < n; ++i) out[i] = v[i];
   return true;
 }
 

@@ -85,8 +85,7 @@ void RigidMultirotor::set_controller(std::shared_ptr<const control::RigidControl
   reference_ = std::move(reference);
 }
 
-void RigidMultirotor::reset_state(mjtNum* s) {
-  const RotorRunState run = default_rotor_run_state();
+void RigidMultirotor::reset_state(mjtNum* s, const RotorRunState& run) {
   std::memcpy(s, &run, sizeof(run));
   const control::RigidControllerState c;
   std::memcpy(s + kControllerOffset, &c, sizeof(c));

@@ -34,6 +34,8 @@ bool read_rotor_config(ConfigReader& c, RotorConfig* out) {
   c.number("tau_esc", 0.0, 1.0, "s (0: open loop)", &p.tau_closed_loop_s);
   c.number("rotor_inertia", 0.0, 1e-3, "kg m^2", &out->rotor_inertia_kgm2);
   c.boolean("gyroscopic", &out->gyroscopic);
+  c.numbers("thrust_scale", kMaxRotors, 0.0, 10.0, "", out->run.thrust_scale, true);
+  c.numbers("motor_tau_scale", kMaxRotors, 0.0, 10.0, "", out->run.motor_tau_scale, true);
   return c.ok();
 }
 

@@ -217,8 +217,8 @@ bool VehiclePlugin::set_sensors(const mjModel* m, const SensorConfig& config,
   return true;
 }
 
-void VehiclePlugin::reset_state(mjtNum* s) {
-  store(s + PluginStateLayout::kRotorRun, default_rotor_run_state());
+void VehiclePlugin::reset_state(mjtNum* s, const RotorRunState& run) {
+  store(s + PluginStateLayout::kRotorRun, run);
   store(s + PluginStateLayout::kFeedforward, ReferenceFeedforward{});
   store(s + PluginStateLayout::kController, control::ControllerState{});
   store(s + PluginStateLayout::kSensor, SensorState{});

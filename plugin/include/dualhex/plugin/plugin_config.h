@@ -18,6 +18,8 @@ class ConfigReader {
   // A number in [lo, hi] (open ends when lo_open / hi_open). Absent key: *out keeps the default.
   bool number(const char* key, double lo, double hi, const char* unit, double* out, bool lo_open = false,
               bool hi_open = false);
+  // n numbers separated by spaces, each in [lo, hi] (lo open when lo_open). Absent: unchanged.
+  bool numbers(const char* key, int n, double lo, double hi, const char* unit, double* out, bool lo_open = false);
   // As number(), and a whole number.
   bool whole_number(const char* key, double lo, double hi, const char* unit, double* out);
   // "true"/"false" (also 1/0).

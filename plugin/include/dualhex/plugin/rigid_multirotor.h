@@ -59,7 +59,8 @@ class RigidMultirotor {
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
   static constexpr bool kHasSensors = false;
   static int state_size() { return kRotorRunStateDoubles + control::kRigidControllerStateDoubles; }
-  static void reset_state(mjtNum* state);
+  // The state of a fresh or reset mjData, with these per-run rotor settings (the config's).
+  static void reset_state(mjtNum* state, const RotorRunState& run);
   // The controller: the first part of the PASSIVE compute (the rotors' part is engine_plugin.cc's).
   void run_controller(const mjModel* m, mjData* d) const;
   const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const {

@@ -45,14 +45,17 @@ struct RotorRunState {
   double fault_thrust_scale[kMaxRotors];
 };
 constexpr int kRotorRunStateDoubles = sizeof(RotorRunState) / sizeof(double);
-RotorRunState default_rotor_run_state();
 inline constexpr double kNeverS = 1e300;
+RotorRunState default_rotor_run_state();
 
 // The instance's rotor constants (config keys; defaults are models/README.md's 4-inch rotor).
 struct RotorConfig {
   RotorParams nominal;               // C_L, tau_up, tau_down, tau_esc, w_max (kappa and spin from each gear)
   double rotor_inertia_kgm2 = 4e-6;
   bool gyroscopic = true;
+  // The per-run scales a fresh or reset mjData starts from (config keys thrust_scale,
+  // motor_tau_scale: an imperfect vehicle declared in the MJCF); the runner may overwrite them.
+  RotorRunState run = default_rotor_run_state();
 };
 bool read_rotor_config(ConfigReader& config, RotorConfig* out);
 

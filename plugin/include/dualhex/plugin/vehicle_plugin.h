@@ -117,7 +117,8 @@ class VehiclePlugin {
   static constexpr bool kHasSensors = true;
   static int state_size() { return PluginStateLayout::kTotal; }
   static int sensor_size(const mjModel* m, int sensor_id);
-  static void reset_state(mjtNum* state);
+  // The state of a fresh or reset mjData, with these per-run rotor settings (the config's).
+  static void reset_state(mjtNum* state, const RotorRunState& run);
   // The sensors, the estimator and the controller: the first part of the PASSIVE compute (the
   // rotors' part, the same for every vehicle, is engine_plugin.cc's).
   void run_controller(const mjModel* m, mjData* d) const;
