@@ -13,6 +13,7 @@ add_library(dualhex_plugin SHARED
   src/imperfections.cc
   src/ideal_measurement.cc
   src/sensors.cc
+  src/sensor_fields.cc
   src/vehicle_plugin.cc
   src/rigid_multirotor.cc
 )

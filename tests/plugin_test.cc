@@ -891,6 +891,11 @@ TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
        "'frame.drag_feedforward' = 0.5 is not a whole number"},
       {"sensing unknown", {config("sensing", "ideal", "perfect")}, "allowed: ideal, datasheet"},
       {"seed not whole", {config("sensor_seed", "1", "1.5")}, "'sensor_seed' = 1.5 is not a whole number"},
+      {"sensor parameter out of range", {config("sensing", "ideal", "datasheet\"/><config key=\"uwb.std\" value=\"2")},
+       "'uwb.std' = 2 is out of range; allowed: [0, 1] m"},
+      {"IMU faster than the physics",
+       {config("sensing", "ideal", "datasheet\"/><config key=\"imu.top.rate\" value=\"2000")},
+       "imu top rate 2000.000000 Hz is faster than the physics"},
       {"five thrust scales", {config("frame_rate", "1000", "1000\"/><config key=\"thrust_scale\" value=\"1 1 1 1 1")},
        "'thrust_scale' has 5 numbers; allowed: 6 numbers, each in (0, 10]"},
       {"zero time-constant scale",
@@ -1044,6 +1049,34 @@ TEST(PluginConfig, RotorScalesFromConfigAreThePerRunDefaults) {
     EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[2].actuator], C_L * w * w, 1e-14 * C_L * w * w);
     mj_resetData(m.get(), d.get());
   }
+}
+
+// The sensor models' parameters are config keys too (sensor_fields.h): a noise-free,
+// bias-free, unquantised BMI088 reads exactly MuJoCo's gyro of its site.
+TEST(PluginSensors, SensorParametersAreConfigKeys) {
+  auto s = MakeSim({}, {{"sensing", "datasheet"}, {"sensor_seed", "3"}});
+  ASSERT_NE(s, nullptr);
+  std::string xml = VehicleXmlWith({{"sensing", "datasheet"}});
+  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
+  xml.insert(xml.find(anchor) + anchor.size(),
+             "<config key=\"imu.fuselage.gyro_noise\" value=\"0\"/><config key=\"imu.fuselage.gyro_bias\" value=\"0\"/>"
+             "<config key=\"imu.fuselage.gyro_bias_instability\" value=\"0\"/><config key=\"imu.fuselage.bits\" value=\"0\"/>");
+  Sim clean;
+  clean.m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
+  ASSERT_NE(clean.m, nullptr);
+  clean.d = MakeData(clean.m.get());
+  clean.p = plugin::VehiclePlugin::of(clean.m.get(), clean.d.get());
+  ASSERT_NE(clean.p, nullptr);
+  EXPECT_EQ(clean.p->sensors().config().imu[0].gyro_noise_density, 0.0);
+  EXPECT_NE(s->p->sensors().config().imu[0].gyro_noise_density, 0.0);  // the default is the datasheet's
+  for (Sim* sim : {s.get(), &clean}) {
+    const int k = sim->v().mocap_reference;
+    sim->d->mocap_pos[3 * k + 2] = 1.0;
+    for (int n = 0; n < 1500; ++n) mj_step(sim->m.get(), sim->d.get());
+  }
+  // 1e-12 rad/s: the same state through mj_objectVelocity on both sides.
+  EXPECT_LE(MaxDiff(Sensor(clean, "bmi088_gyro"), Sensor(clean, "fuselage_gyro"), 3), 1e-12);
+  EXPECT_GT(MaxDiff(Sensor(*s, "bmi088_gyro"), Sensor(*s, "fuselage_gyro"), 3), 1e-4);
 }
 
 // A sensor of the instance with a name the plugin does not know: the load fails naming it

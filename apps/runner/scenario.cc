@@ -2,6 +2,8 @@
 // attributes, malformed numbers, non-finite values and out-of-range values are errors with
 // "FILE:LINE: ELEMENT/ATTRIBUTE: problem; allowed: RANGE". No MuJoCo here.
 #include "runner/scenario.h"
+
+#include "dualhex/plugin/sensor_fields.h"
 #include "runner/xml_reader.h"
 
 #include <tinyxml2.h>
@@ -68,6 +70,10 @@ class Parser : public xml::Reader {
   void parse_push(const tinyxml2::XMLElement* e, Scenario* s) const;
   void parse_fault(const tinyxml2::XMLElement* e, Scenario* s) const;
   void parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const;
+  // The attributes of one sensor element from plugin::sensor_fields(), into each target
+  // (an IMU index, or -1 for the UWB).
+  void sensor_numbers(const tinyxml2::XMLElement* e, plugin::SensorField::Group group, plugin::SensorConfig& c,
+                      const std::vector<int>& targets) const;
   void parse_expect(const tinyxml2::XMLElement* e, Scenario* s) const;
   void keyframes(const tinyxml2::XMLElement* list, const char* child, std::vector<control::Keyframe>* out,
                  const std::function<control::Vec3(const tinyxml2::XMLElement*)>& value) const;
@@ -371,6 +377,27 @@ void Parser::parse_fault(const tinyxml2::XMLElement* e, Scenario* s) const {
   s->faults.push_back(f);
 }
 
+// The attribute names of a sensor element: `extra`, then the table's.
+std::vector<std::string> sensor_attributes(plugin::SensorField::Group group, std::vector<std::string> extra) {
+  for (const plugin::SensorField& f : plugin::sensor_fields())
+    if (f.group == group) extra.push_back(f.name);
+  return extra;
+}
+
+void Parser::sensor_numbers(const tinyxml2::XMLElement* e, plugin::SensorField::Group group, plugin::SensorConfig& c,
+                            const std::vector<int>& targets) const {
+  for (const plugin::SensorField& f : plugin::sensor_fields()) {
+    if (f.group != group) continue;
+    const Range r = f.lo_open ? left_open(f.lo, f.hi, f.unit) : closed(f.lo, f.hi, f.unit);
+    double v = 0.0;
+    if (!number(e, f.name, r, &v)) continue;
+    if (f.integer && v != std::floor(v))
+      fail(e, std::string(e->Name()) + "/" + f.name, fmt(v) + " is not a whole number",
+           "whole numbers in [" + fmt(f.lo) + ", " + fmt(f.hi) + "]");
+    for (int t : targets) f.set(c, t, v * f.to_si);
+  }
+}
+
 void Parser::parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const {
   check_attributes(e, {"mode", "seed", "noise_bandwidth"});
   check_children(e, {"uwb", "imu", "dropout", "stuck", "estimator"});
@@ -385,20 +412,13 @@ void Parser::parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const {
   number(e, "noise_bandwidth", left_open(0.0, 0.5, "(fraction of each sensor's rate)"), &c.noise_bandwidth_fraction);
 
   if (const tinyxml2::XMLElement* u = single(e, "uwb")) {
-    check_attributes(u, {"rate", "std", "velocity_std", "latency", "bias_std", "bias_tau"});
+    check_attributes(u, sensor_attributes(plugin::SensorField::Group::kUwb, {}));
     check_children(u, {});
-    number(u, "rate", left_open(0.0, 1000.0, "Hz"), &c.uwb.rate_hz);
-    number(u, "std", closed(0.0, 1.0, "m"), &c.uwb.position_std_m);
-    number(u, "velocity_std", closed(0.0, 10.0, "m/s"), &c.uwb.velocity_std_m_s);
-    number(u, "latency", closed(0.0, 1.0, "s"), &c.uwb.latency_s);
-    number(u, "bias_std", closed(0.0, 1.0, "m"), &c.uwb.bias_std_m);
-    number(u, "bias_tau", left_open(0.0, 1e6, "s"), &c.uwb.bias_tau_s);
+    sensor_numbers(u, plugin::SensorField::Group::kUwb, c, {-1});
   }
   std::map<int, int> imu_seen;  // index -> line
   for (const tinyxml2::XMLElement* m = e->FirstChildElement("imu"); m; m = m->NextSiblingElement("imu")) {
-    check_attributes(m, {"body", "rate", "gyro_noise", "gyro_bias", "gyro_bias_instability", "gyro_bias_tau",
-                         "gyro_range", "accel_noise", "accel_bias", "accel_bias_instability", "accel_bias_tau",
-                         "accel_range", "bits"});
+    check_attributes(m, sensor_attributes(plugin::SensorField::Group::kImu, {"body"}));
     check_children(m, {});
     require(m, "body", "fuselage, top, bottom, frames");
     const int body = choice(m, "body", {"fuselage", "top", "bottom", "frames"});
@@ -410,30 +430,7 @@ void Parser::parse_sensors(const tinyxml2::XMLElement* e, Scenario* s) const {
              "each IMU at most once");
       imu_seen[t] = m->GetLineNum();
     }
-    plugin::ImuParams p = c.imu[targets[0]];
-    double v = 0.0;
-    number(m, "rate", left_open(0.0, 10000.0, "Hz"), &p.rate_hz);
-    if (number(m, "gyro_noise", closed(0.0, 10.0, "deg/s/sqrt(Hz)"), &v)) p.gyro_noise_density = v * kDegToRad;
-    if (number(m, "gyro_bias", closed(0.0, 100.0, "deg/s"), &v)) p.gyro_bias_turn_on = v * kDegToRad;
-    if (number(m, "gyro_bias_instability", closed(0.0, 36000.0, "deg/h"), &v))
-      p.gyro_bias_instability = v / 3600.0 * kDegToRad;
-    number(m, "gyro_bias_tau", left_open(0.0, 1e6, "s"), &p.gyro_bias_tau_s);
-    if (number(m, "gyro_range", left_open(0.0, 1e5, "deg/s"), &v)) p.gyro_range = v * kDegToRad;
-    constexpr double kG0 = 9.80665;
-    if (number(m, "accel_noise", closed(0.0, 1e5, "ug/sqrt(Hz)"), &v)) p.accel_noise_density = v * 1e-6 * kG0;
-    if (number(m, "accel_bias", closed(0.0, 1000.0, "mg"), &v)) p.accel_bias_turn_on = v * 1e-3 * kG0;
-    if (number(m, "accel_bias_instability", closed(0.0, 1000.0, "mg"), &v)) p.accel_bias_instability = v * 1e-3 * kG0;
-    number(m, "accel_bias_tau", left_open(0.0, 1e6, "s"), &p.accel_bias_tau_s);
-    if (number(m, "accel_range", left_open(0.0, 1000.0, "g"), &v)) p.accel_range = v * kG0;
-    if (number(m, "bits", closed(0.0, 32.0, "(0: no quantisation)"), &v)) {
-      if (v != std::floor(v)) fail(m, "imu/bits", fmt(v) + " is not a whole number", "whole numbers in [0, 32]");
-      p.bits = static_cast<int>(v);
-    }
-    for (int t : targets) {
-      const std::string part = c.imu[t].part;
-      c.imu[t] = p;
-      c.imu[t].part = part;
-    }
+    sensor_numbers(m, plugin::SensorField::Group::kImu, c, targets);
   }
   for (const tinyxml2::XMLElement* d = e->FirstChildElement("dropout"); d; d = d->NextSiblingElement("dropout")) {
     check_attributes(d, {"sensor", "start", "duration"});

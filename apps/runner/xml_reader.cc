@@ -82,6 +82,12 @@ std::string join(std::initializer_list<const char*> names) {
   return s;
 }
 
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 void load_document(const std::string& path, tinyxml2::XMLDocument* doc) {
   {
     std::ifstream probe(path);
@@ -126,10 +132,10 @@ std::string Reader::field(const tinyxml2::XMLElement* e, const char* attr) {
   return std::string(e->Name()) + "/" + attr;
 }
 
-void Reader::check_attributes(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const {
+void Reader::check_attributes(const tinyxml2::XMLElement* e, const std::vector<std::string>& allowed) const {
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
     bool known = false;
-    for (const char* n : allowed) known = known || std::strcmp(n, a->Name()) == 0;
+    for (const std::string& n : allowed) known = known || n == a->Name();
     if (!known)
       fail(e, field(e, a->Name()), "unknown attribute", allowed.size() == 0 ? std::string("no attributes") : join(allowed));
   }

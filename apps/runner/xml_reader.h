@@ -41,6 +41,7 @@ std::string trim(const std::string& s);
 std::vector<std::string> split_ws(const std::string& s);
 bool parse_number(const std::string& text, double* v);  // decimal, fully consumed, finite
 std::string join(std::initializer_list<const char*> names);
+std::string join(const std::vector<std::string>& names);
 // s with line breaks and other control characters escaped (\n, \x01): messages stay one line.
 std::string one_line(const std::string& s);
 
@@ -55,7 +56,7 @@ class Reader {
   [[noreturn]] void fail(const tinyxml2::XMLElement* e, const std::string& field, const std::string& problem,
                          const std::string& allowed) const;
   static std::string field(const tinyxml2::XMLElement* e, const char* attr);
-  void check_attributes(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const;
+  void check_attributes(const tinyxml2::XMLElement* e, const std::vector<std::string>& allowed) const;
   void check_children(const tinyxml2::XMLElement* e, std::initializer_list<const char*> allowed) const;
   const tinyxml2::XMLElement* single(const tinyxml2::XMLElement* parent, const char* name) const;
   void require(const tinyxml2::XMLElement* e, const char* attr, const std::string& what) const;

@@ -11,6 +11,7 @@
 #include "dualhex/controller/settings_fields.h"
 
 #include "dualhex/plugin/rigid_multirotor.h"
+#include "dualhex/plugin/sensor_fields.h"
 #include "dualhex/plugin/thrust_arrows.h"
 #include "dualhex/plugin/vehicle_plugin.h"
 
@@ -23,17 +24,28 @@ namespace {
 const char* const kVehicleKeys[] = {"mode",          "thrust_coefficient", "omega_max",  "tau_up",
                                     "tau_down",      "tau_esc",            "rotor_inertia", "gyroscopic",
                                     "position_rate", "attitude_rate",      "frame_rate", "sensing",
-                                    "sensor_seed",   "thrust_scale",       "motor_tau_scale"};
+                                    "sensor_seed",   "thrust_scale",       "motor_tau_scale",
+                                    "noise_bandwidth"};
 const char* const kRigidKeys[] = {"thrust_coefficient", "omega_max",  "tau_up",       "tau_down",
                                   "tau_esc",            "rotor_inertia", "gyroscopic", "thrust_scale",
                                   "motor_tau_scale"};
 
-// The vehicle's keys: the fixed ones, then the gains' names (stored for the process: MuJoCo
-// keeps the pointers).
+// The vehicle's keys: the fixed ones, the gains' names, and the sensor models' parameters
+// (stored for the process: MuJoCo keeps the pointers).
 const std::vector<const char*>& vehicle_keys() {
+  static const std::vector<std::string> sensor_keys = [] {
+    std::vector<std::string> k;
+    for (const SensorField& f : sensor_fields()) {
+      if (f.group == SensorField::Group::kUwb) k.push_back(std::string("uwb.") + f.name);
+      else
+        for (const char* imu : kImuNames) k.push_back(std::string("imu.") + imu + "." + f.name);
+    }
+    return k;
+  }();
   static const std::vector<const char*> keys = [] {
     std::vector<const char*> k(std::begin(kVehicleKeys), std::end(kVehicleKeys));
     for (const control::GainField& g : control::gain_fields()) k.push_back(g.name.c_str());
+    for (const std::string& name : sensor_keys) k.push_back(name.c_str());
     return k;
   }();
   return keys;

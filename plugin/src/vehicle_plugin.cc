@@ -8,6 +8,7 @@
 #include "dualhex/controller/loop_schedule.h"
 #include "dualhex/controller/settings_fields.h"
 #include "dualhex/plugin/ideal_measurement.h"
+#include "dualhex/plugin/sensor_fields.h"
 #include "dualhex/plugin/engine_plugin.h"
 #include "dualhex/plugin/mocap_pose.h"
 
@@ -53,6 +54,22 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
   double seed = 1;
   config.choice("sensing", {"ideal", "datasheet"}, &sensing);
   config.whole_number("sensor_seed", 0.0, 9007199254740992.0, "", &seed);
+  // The sensor models' parameters (sensor_fields.h), in the units the scenarios use.
+  SensorConfig sensor_config;
+  sensor_config.mode = SensingMode::kSensors;
+  sensor_config.seed = static_cast<std::uint64_t>(seed);
+  config.number("noise_bandwidth", 0.0, 0.5, "(fraction of each sensor's rate)", &sensor_config.noise_bandwidth_fraction,
+                true);
+  for (const SensorField& f : sensor_fields()) {
+    const bool uwb = f.group == SensorField::Group::kUwb;
+    for (int k = uwb ? -1 : 0; k < (uwb ? 0 : 3); ++k) {
+      const std::string key = uwb ? std::string("uwb.") + f.name : std::string("imu.") + kImuNames[k] + "." + f.name;
+      double v = std::nan("");
+      const bool ok = f.integer ? config.whole_number(key.c_str(), f.lo, f.hi, f.unit, &v)
+                                : config.number(key.c_str(), f.lo, f.hi, f.unit, &v, f.lo_open);
+      if (ok && !std::isnan(v)) f.set(sensor_config, k, v * f.to_si);
+    }
+  }
   if (!config.ok()) {
     *error = config.error();
     return nullptr;
@@ -71,12 +88,10 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
   if (p->mode_ == ControlMode::kInternal)
     p->controller_ = std::make_shared<control::Controller>(nominal, settings);
   if (sensing == 1) {
-    SensorConfig sc;
-    sc.mode = SensingMode::kSensors;
-    sc.seed = static_cast<std::uint64_t>(seed);
-    control::EstimatorSettings es = estimator_settings_for(sc, control::EstimatorSettings{});
+    control::EstimatorSettings es = estimator_settings_for(sensor_config, control::EstimatorSettings{});
     es.gravity_m_s2 = nominal.gravity_m_s2;
-    if (!p->set_sensors(m, sc, es, &why)) {
+    why = validate_sensor_config(sensor_config, es, m->opt.timestep);
+    if (!why.empty() || !p->set_sensors(m, sensor_config, es, &why)) {
       *error = config.where() + ": sensing=\"datasheet\": " + why;
       return nullptr;
     }
