@@ -1068,3 +1068,13 @@ TEST(LoopSchedule, EveryLoopTicksOncePerPeriodOverAnHour) {
   // RK4's mid-step stage belongs to the step it starts from.
   EXPECT_EQ(step_time(5 * dt + 0.5 * dt, dt), 5 * dt);
 }
+
+// The inverse of the Euler-rate map: a round trip is the identity (1e-12: round-off of a 3x3
+// solve at angles within the envelope).
+TEST(BodyController, EulerRatesFromBodyRateInvertsTheMap) {
+  using dualhex::control::Vec3;
+  const Vec3 e(0.3, -0.25, 2.0), de(0.7, -1.1, 0.4);
+  const Vec3 w = dualhex::control::body_rate_from_euler_rates(e, de);
+  EXPECT_LE((dualhex::control::euler_rates_from_body_rate(e, w) - de).norm(), 1e-12);
+  EXPECT_GT((w - de).norm(), 0.1);  // not vacuous: the map is not the identity here
+}

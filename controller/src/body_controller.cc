@@ -26,6 +26,15 @@ Vec3 body_rate_from_euler_rates(const Vec3& e, const Vec3& de) {
   return Vec3(de.x() - sp * de.z(), cr * de.y() + sr * cp * de.z(), -sr * de.y() + cr * cp * de.z());
 }
 
+Vec3 euler_rates_from_body_rate(const Vec3& e, const Vec3& w) {
+  // Solves the map above: dyaw from the last two rows, then dpitch, then droll.
+  const double sr = std::sin(e.x()), cr = std::cos(e.x());
+  const double sp = std::sin(e.y()), cp = std::cos(e.y());
+  const double dyaw = (sr * w.y() + cr * w.z()) / cp;
+  const double dpitch = cr * w.y() - sr * w.z();
+  return Vec3(w.x() + sp * dyaw, dpitch, dyaw);
+}
+
 Vec3 attitude_error_B(const Mat3& R_WB, const Mat3& R_WB_ref) {
   Eigen::Quaterniond q_err(Mat3(R_WB.transpose() * R_WB_ref));
   if (q_err.w() < 0.0) q_err.coeffs() = -q_err.coeffs();

@@ -290,8 +290,12 @@ control::ReferenceSample VehiclePlugin::reference_sample(const mjModel* m, const
   const auto ff = load<ReferenceFeedforward>(state(m, d) + PluginStateLayout::kFeedforward);
   ref.v_W = Vec3(ff.v_W[0], ff.v_W[1], ff.v_W[2]);
   ref.a_W = Vec3(ff.a_W[0], ff.a_W[1], ff.a_W[2]);
-  ref.euler_rate_rad_s = Vec3(ff.euler_rate_rad_s[0], ff.euler_rate_rad_s[1], ff.euler_rate_rad_s[2]);
-  ref.euler_acc_rad_s2 = Vec3(ff.euler_acc_rad_s2[0], ff.euler_acc_rad_s2[1], ff.euler_acc_rad_s2[2]);
+  // The controller takes the attitude's derivatives as Euler rates and maps them back with the
+  // same matrix (body_controller.h), so the body rate and angular acceleration given here are
+  // exactly the ones it feeds forward.
+  ref.euler_rate_rad_s = control::euler_rates_from_body_rate(ref.euler_rad, Vec3(ff.w_B[0], ff.w_B[1], ff.w_B[2]));
+  ref.euler_acc_rad_s2 =
+      control::euler_rates_from_body_rate(ref.euler_rad, Vec3(ff.dw_B_rad_s2[0], ff.dw_B_rad_s2[1], ff.dw_B_rad_s2[2]));
   return ref;
 }
 

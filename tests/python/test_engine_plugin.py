@@ -415,3 +415,34 @@ def test_reference_feedforward_array():
     # those: a lost feedforward, or one read from the wrong place, fails.
     assert with_ff < 1e-3
     assert without_ff > 0.05
+
+
+def yaw_ramp_lag(feedforward):
+    """The mocap reference turns about z at 0.5 rad/s for 2 s; returns the fuselage's yaw lag
+    (rad) at the end, with or without the body-rate feedforward in plugin_state."""
+    m = load_scene()
+    d = mujoco.MjData(m)
+    d.mocap_pos[0] = HOVER
+    fly(m, d, 6.0)
+    ff = m.plugin_stateadr[0] + 24 + 6  # PluginStateLayout::kFeedforward + 6: w_B
+    rate, yaw = 0.5, 0.0
+    for _ in range(steps(2.0)):
+        yaw += rate * DT
+        d.mocap_quat[0] = [np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)]
+        if feedforward:
+            d.plugin_state[ff:ff + 3] = [0.0, 0.0, rate]
+        mujoco.mj_step(m, d)
+    q = d.xquat[m.body("fuselage").id]
+    actual = 2.0 * np.arctan2(q[3], q[0])
+    return abs((yaw - actual + np.pi) % (2 * np.pi) - np.pi)
+
+
+def test_reference_body_rate_feedforward():
+    """The body-rate slots of the feedforward array are read (converted to Euler rates for the
+    controller): a yaw ramp is tracked with a smaller lag with them than without."""
+    with_ff, without_ff = yaw_ramp_lag(True), yaw_ramp_lag(False)
+    print(f"\nyaw ramp 0.5 rad/s, 2 s: lag {np.degrees(with_ff):.4f} deg with feedforward, "
+          f"{np.degrees(without_ff):.4f} deg without")
+    # Measured on MuJoCo 4.0.1: 0.168 deg with, 6.95 deg without. Bounds at about 3x and 1/2.
+    assert np.degrees(with_ff) < 0.5
+    assert np.degrees(without_ff) > 3.5

@@ -48,6 +48,9 @@ bool clamp_attitude_reference(const BodyGains& g, Vec3& euler_rad);
 // Body rates and angular acceleration of a Z-Y-X Euler trajectory, in the rotating body
 // of that trajectory (the standard kinematic map w = E(euler) euler_dot).
 Vec3 body_rate_from_euler_rates(const Vec3& euler_rad, const Vec3& euler_rate_rad_s);
+// Its inverse: the Euler angle rates of a body rate (singular at pitch +-90 deg, far outside
+// the attitude envelope).
+Vec3 euler_rates_from_body_rate(const Vec3& euler_rad, const Vec3& w_B);
 
 // Attitude error on SO(3), reference minus measured, as a rotation vector in B:
 // the rotation that takes R_WB to R_WB_ref, expressed in B (shortest way round).

@@ -44,10 +44,10 @@ enum class ControlMode { kInternal, kExternal };
 // derivatives of the reference pose, which a user's C or Python code writes each step into
 // d->plugin_state at PluginStateLayout::kFeedforward (zero after a reset).
 struct ReferenceFeedforward {
-  double v_W[3];               // m/s, reference velocity of the composite centre of mass
-  double a_W[3];               // m/s^2
-  double euler_rate_rad_s[3];  // Z-Y-X Euler angle rates (roll, pitch, yaw)
-  double euler_acc_rad_s2[3];
+  double v_W[3];         // m/s, reference velocity of the composite centre of mass, world
+  double a_W[3];         // m/s^2, its acceleration
+  double w_B[3];         // rad/s, body rate of the reference attitude, in the reference's axes
+  double dw_B_rad_s2[3]; // rad/s^2, its angular acceleration
 };
 
 // Where the plugin's state sits in its plugin_state block (doubles).
