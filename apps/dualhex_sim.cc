@@ -38,7 +38,7 @@ int bad_input(const std::string& msg) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "dualhex-sim: headless simulator of the dual-frame hexacopter (MuJoCo 2.2.2).\n"
+      "dualhex-sim: headless simulator of the dual-frame hexacopter (MuJoCo 4, engine plugin dualhex.vehicle).\n"
       "Exit codes: 0 pass, 1 an expectation failed or the flight diverged, 2 bad input."};
   app.require_subcommand(1);
 

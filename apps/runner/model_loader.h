@@ -1,4 +1,4 @@
-// Loading an MJCF for a run. MuJoCo 2.2.2's XML compiler is not documented as thread-safe, so
+// Loading an MJCF for a run. MuJoCo's XML compiler is not documented as thread-safe, so
 // every loader in the process (dual-frame and rigid-multirotor simulations alike) goes through
 // this one function and its one lock; MuJoCo errors become a message instead of the default
 // handler that waits on stdin.

@@ -220,7 +220,7 @@ void SensorSuite::sample_imu(const mjModel* m, const mjData* d, int k, SensorSta
     for (int i = 0; i < 3; ++i) f_local[j] += R[3 * i + j] * (a_W[i] - m->opt.gravity[i]);
   }
   // Angular rate of the site in its own axes: what MuJoCo's gyro sensor computes, but from the
-  // state now. (The sensors run in mjcb_passive, before MuJoCo's velocity-stage sensordata of
+  // state now. (The sensors run in the PASSIVE compute, before MuJoCo's velocity-stage sensordata of
   // this step exists: sensordata would be one forward old.)
   mjtNum rate_local[6];
   mj_objectVelocity(m, d, mjOBJ_SITE, site_[k], rate_local, 1);

@@ -4,7 +4,7 @@
 // Contract: Controller is immutable after construction and holds no evolving state. Every
 // evolving quantity (PID integrators and filters, the last tick of each loop, the held
 // commands) is in ControllerState, a plain struct of doubles the caller stores (the MuJoCo
-// plugin keeps it in mjData::userdata). step() allocates no memory.
+// plugin keeps it in mjData::plugin_state). step() allocates no memory.
 //
 // Rates: each loop runs when the time passes a multiple of its period (scheduled by time,
 // not by call count, so calling step() twice at one time changes nothing the second time).

@@ -20,7 +20,7 @@
 //    for P). During dropouts the filter only predicts.
 //
 // Contract as Controller: Estimator is immutable; every evolving quantity is in
-// EstimatorState, plain doubles (the plugin keeps it in mjData::userdata); no heap in step().
+// EstimatorState, plain doubles (the plugin keeps it in mjData::plugin_state); no heap in step().
 #pragma once
 
 #include <type_traits>

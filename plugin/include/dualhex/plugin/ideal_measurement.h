@@ -12,7 +12,7 @@ namespace dualhex::plugin {
 // Composite centre of mass position and velocity of the vehicle, in W.
 void vehicle_com_W(const mjModel* m, const mjData* d, const VehicleModel& v, double p_W[3], double v_W[3]);
 
-// Needs mj_kinematics, mj_comPos and mj_comVel to have run (true inside mjcb_control).
+// Needs mj_kinematics, mj_comPos and mj_comVel to have run (true inside the plugin's PASSIVE compute).
 control::Measurement ideal_measurement(const mjModel* m, const mjData* d, const VehicleModel& v);
 
 }  // namespace dualhex::plugin

@@ -4,7 +4,7 @@
 // quantisation and saturation; figures and their sources in plugin/README.md ("Sensors").
 //
 // Every evolving quantity (biases, last sample indices, the UWB latency queue, the RNG) is in
-// SensorState, plain doubles in mjData::userdata. Sampling is scheduled by d->time: sensor k
+// SensorState, plain doubles in mjData::plugin_state. Sampling is scheduled by the step time: sensor k
 // samples when t passes k / rate, so repeated mj_forward at one time samples nothing new.
 #pragma once
 

@@ -8,7 +8,7 @@
 //
 // Where it runs inside mj_step:
 //   PASSIVE compute  (mj_passive, position and velocity stages done): the sensors and the
-//                    estimator, the controller at its own rates (scheduled by d->time), the
+//                    estimator, the controller at its own rates (scheduled on the step time, loop_schedule.h), the
 //                    reference ghost; then the rotors' gyroscopic and spin-up reactions, which
 //                    need this instant's command.
 //   actuator_act_dot the rotor speed dynamics, at the controller's command (internal mode) or
