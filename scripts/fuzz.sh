@@ -65,9 +65,12 @@ if ! probe; then
   fi
   probe || skip "installed ${PACKAGES[*]} but clang++ -fsanitize=fuzzer still does not link"
 fi
-# The project's own Debian packages (headers of MuJoCo, Eigen, tinyxml2).
-for h in /usr/include/mujoco/mujoco.h /usr/include/eigen3/Eigen/Core /usr/include/tinyxml2.h; do
-  [[ -f "$h" ]] || dualhex_die fuzz "$h missing: run scripts/setup.sh first"
+# MuJoCo from the project environment (scripts/setup.sh), Eigen and tinyxml2 from Debian.
+MJ_DIR="$("$ROOT/.venv/bin/python" -c 'import mujoco, os; print(os.path.dirname(mujoco.__file__))' 2>/dev/null)" ||
+  dualhex_die fuzz ".venv/ has no mujoco: run scripts/setup.sh first"
+MJ_LIB="$(ls "$MJ_DIR"/libmujoco.so.*.*.* 2>/dev/null | head -n 1)"
+for h in "$MJ_DIR/include/mujoco/mujoco.h" "$MJ_LIB" /usr/include/eigen3/Eigen/Core /usr/include/tinyxml2.h; do
+  [[ -n "$h" && -f "$h" ]] || dualhex_die fuzz "${h:-libmujoco.so} missing: run scripts/setup.sh first"
 done
 
 # --- build ---------------------------------------------------------------------------
@@ -80,13 +83,18 @@ SOURCES=(
   plugin/src/sensors.cc
   plugin/src/imperfections.cc
   plugin/src/vehicle_model.cc
+  plugin/src/sensor_fields.cc
+  plugin/src/rotor_set.cc
+  plugin/src/rotor_model.cc
+  plugin/src/plugin_config.cc
   controller/src/geometry.cc
+  controller/src/settings_fields.cc
 )
 # shellcheck disable=SC2054 # the commas belong to -fsanitize=
 FLAGS=(-std=c++17 -g -O1 -fno-omit-frame-pointer -ffp-contract=off
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
   "-DDUALHEX_SOURCE_DIR=\"$ROOT\""
-  -I"$ROOT/apps" -I"$ROOT/plugin/include" -I"$ROOT/controller/include" -I/usr/include/eigen3)
+  -I"$ROOT/apps" -I"$ROOT/plugin/include" -I"$ROOT/controller/include" -I/usr/include/eigen3 -I"$MJ_DIR/include")
 bin="$build_dir/scenario_fuzzer"
 objs=()
 dualhex_log fuzz "building $(dualhex_pretty_dir "$build_dir")scenario_fuzzer with $CXX_FUZZ"
@@ -110,7 +118,7 @@ for src in "${SOURCES[@]}"; do
       -MMD -MF "$obj.d" -c "$ROOT/$src" -o "$obj"
   fi
 done
-"$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -o "$bin" -lmujoco -ltinyxml2
+"$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -o "$bin" "$MJ_LIB" -Wl,-rpath,"$MJ_DIR" -ltinyxml2
 
 # --- seeds and run -------------------------------------------------------------------
 seeds="$build_dir/seeds"
