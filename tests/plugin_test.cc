@@ -93,6 +93,23 @@ std::unique_ptr<Sim> MakeSim(const std::function<void(mjModel*)>& edit = {},
   return s;
 }
 
+// The scene with extra <config> elements after the shipped ones (keys the MJCF does not write
+// out, such as gains and sensor parameters), and `config` overrides of the written ones.
+std::unique_ptr<Sim> MakeSimWithExtraConfig(const std::string& extra, ConfigOverrides config) {
+  std::string xml = VehicleXmlWith(config);
+  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
+  EXPECT_NE(xml.find(anchor), std::string::npos);
+  xml.insert(xml.find(anchor) + anchor.size(), extra);
+  auto s = std::make_unique<Sim>();
+  s->m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
+  if (!s->m) return nullptr;
+  s->d = MakeData(s->m.get());
+  s->p = plugin::VehiclePlugin::of(s->m.get(), s->d.get());
+  EXPECT_NE(s->p, nullptr);
+  return s->p ? std::move(s) : nullptr;
+}
+
+
 void SetRotorSpeeds(Sim& s, const Rotors& w) {
   for (int i = 0; i < 6; ++i) s.d->act[s.v().rotor_ids[i].act_adr] = w[i];
 }
@@ -1004,16 +1021,10 @@ TEST(PluginSensors, DatasheetReadingsAreTheSensorModelsSamples) {
 
 // The controller's gains are config keys of the instance, by their names in the gain table.
 TEST(PluginConfig, GainsAreConfigKeys) {
-  std::string xml = ReadSourceFile("models/dualhex.xml");
-  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
-  ASSERT_NE(xml.find(anchor), std::string::npos);
-  xml.insert(xml.find(anchor) + anchor.size(),
-             "<config key=\"body.kp_position.x\" value=\"4.5\"/><config key=\"frame.drag_feedforward\" value=\"0\"/>");
-  ModelPtr m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
-  ASSERT_NE(m, nullptr);
-  DataPtr d = MakeData(m.get());
-  const plugin::VehiclePlugin* p = plugin::VehiclePlugin::of(m.get(), d.get());
-  ASSERT_NE(p, nullptr);
+  auto s = MakeSimWithExtraConfig(
+      "<config key=\"body.kp_position.x\" value=\"4.5\"/><config key=\"frame.drag_feedforward\" value=\"0\"/>", {});
+  ASSERT_NE(s, nullptr);
+  const plugin::VehiclePlugin* p = s->p;
   ASSERT_NE(p->controller(), nullptr);
   EXPECT_EQ(p->controller()->settings().body.kp_position.x(), 4.5);
   EXPECT_EQ(p->controller()->settings().body.kp_position.y(), control::ControllerSettings{}.body.kp_position.y());
@@ -1024,30 +1035,27 @@ TEST(PluginConfig, GainsAreConfigKeys) {
 // An imperfect vehicle declared in the MJCF: per-rotor C_L and time-constant scales are the
 // per-run state of every fresh and every reset mjData.
 TEST(PluginConfig, RotorScalesFromConfigAreThePerRunDefaults) {
-  std::string xml = VehicleXmlWith({{"mode", "external"}});
-  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
-  xml.insert(xml.find(anchor) + anchor.size(),
-             "<config key=\"thrust_scale\" value=\"1.1 1 1 1 1 0.9\"/>"
-             "<config key=\"motor_tau_scale\" value=\"2 1 1 1 1 1\"/>");
-  ModelPtr m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
-  ASSERT_NE(m, nullptr);
-  DataPtr d = MakeData(m.get());
-  const plugin::VehiclePlugin* p = plugin::VehiclePlugin::of(m.get(), d.get());
-  ASSERT_NE(p, nullptr);
+  auto s = MakeSimWithExtraConfig("<config key=\"thrust_scale\" value=\"1.1 1 1 1 1 0.9\"/>"
+                                  "<config key=\"motor_tau_scale\" value=\"2 1 1 1 1 1\"/>",
+                                  {{"mode", "external"}});
+  ASSERT_NE(s, nullptr);
+  const mjModel* m = s->m.get();
+  mjData* d = s->d.get();
+  const plugin::VehiclePlugin* p = s->p;
   for (int pass = 0; pass < 2; ++pass) {  // fresh, then after mj_resetData
     SCOPED_TRACE(pass == 0 ? "fresh" : "reset");
-    EXPECT_EQ(p->rotor_run(m.get(), d.get()).thrust_scale[0], 1.1);
-    EXPECT_EQ(p->rotor_run(m.get(), d.get()).thrust_scale[5], 0.9);
-    EXPECT_EQ(p->rotor_run(m.get(), d.get()).motor_tau_scale[0], 2.0);
+    EXPECT_EQ(p->rotor_run(m, d).thrust_scale[0], 1.1);
+    EXPECT_EQ(p->rotor_run(m, d).thrust_scale[5], 0.9);
+    EXPECT_EQ(p->rotor_run(m, d).motor_tau_scale[0], 2.0);
     const double w = 2000.0;
     for (int i = 0; i < 6; ++i) d->act[p->vehicle().rotor_ids[i].act_adr] = w;
-    mj_forward(m.get(), d.get());
+    mj_forward(m, d);
     const double C_L = p->vehicle().rotors[0].C_L;
     // Thrust = scale C_L w^2: 1e-14 relative, round-off.
     EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[0].actuator], 1.1 * C_L * w * w, 1e-14 * C_L * w * w);
     EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[5].actuator], 0.9 * C_L * w * w, 1e-14 * C_L * w * w);
     EXPECT_NEAR(d->actuator_force[p->vehicle().rotor_ids[2].actuator], C_L * w * w, 1e-14 * C_L * w * w);
-    mj_resetData(m.get(), d.get());
+    mj_resetData(m, d);
   }
 }
 
@@ -1056,17 +1064,12 @@ TEST(PluginConfig, RotorScalesFromConfigAreThePerRunDefaults) {
 TEST(PluginSensors, SensorParametersAreConfigKeys) {
   auto s = MakeSim({}, {{"sensing", "datasheet"}, {"sensor_seed", "3"}});
   ASSERT_NE(s, nullptr);
-  std::string xml = VehicleXmlWith({{"sensing", "datasheet"}});
-  const std::string anchor = "<config key=\"frame_rate\" value=\"1000\"/>";
-  xml.insert(xml.find(anchor) + anchor.size(),
-             "<config key=\"imu.fuselage.gyro_noise\" value=\"0\"/><config key=\"imu.fuselage.gyro_bias\" value=\"0\"/>"
-             "<config key=\"imu.fuselage.gyro_bias_instability\" value=\"0\"/><config key=\"imu.fuselage.bits\" value=\"0\"/>");
-  Sim clean;
-  clean.m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", xml}});
-  ASSERT_NE(clean.m, nullptr);
-  clean.d = MakeData(clean.m.get());
-  clean.p = plugin::VehiclePlugin::of(clean.m.get(), clean.d.get());
-  ASSERT_NE(clean.p, nullptr);
+  auto clean_sim = MakeSimWithExtraConfig(
+      "<config key=\"imu.fuselage.gyro_noise\" value=\"0\"/><config key=\"imu.fuselage.gyro_bias\" value=\"0\"/>"
+      "<config key=\"imu.fuselage.gyro_bias_instability\" value=\"0\"/><config key=\"imu.fuselage.bits\" value=\"0\"/>",
+      {{"sensing", "datasheet"}});
+  ASSERT_NE(clean_sim, nullptr);
+  Sim& clean = *clean_sim;
   EXPECT_EQ(clean.p->sensors().config().imu[0].gyro_noise_density, 0.0);
   EXPECT_NE(s->p->sensors().config().imu[0].gyro_noise_density, 0.0);  // the default is the datasheet's
   for (Sim* sim : {s.get(), &clean}) {

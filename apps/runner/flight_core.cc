@@ -71,22 +71,19 @@ std::string divergence_cause(const mjModel* m, const mjData* d, const FreeRoot& 
   return "";
 }
 
-std::string guarded_step(const mjModel* m, mjData* d) {
+namespace {
+template <void (*Step)(const mjModel*, mjData*)>
+std::string guarded(const mjModel* m, mjData* d) {
   try {
-    mj_step(m, d);
+    Step(m, d);
   } catch (const MujocoError& e) {
     return e.what();
   }
   return "";
 }
+}  // namespace
 
-std::string guarded_forward(const mjModel* m, mjData* d) {
-  try {
-    mj_forward(m, d);
-  } catch (const MujocoError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string guarded_step(const mjModel* m, mjData* d) { return guarded<mj_step>(m, d); }
+std::string guarded_forward(const mjModel* m, mjData* d) { return guarded<mj_forward>(m, d); }
 
 }  // namespace dualhex::runner
