@@ -42,9 +42,8 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   const plugin::VehicleModel vehicle = probe->vehicle();
   const control::VehicleParams nominal = plugin::controller_params_from_model(s->m_, nominal_data, vehicle);
   mj_deleteData(nominal_data);
-  const plugin::Imperfections none;
-  const plugin::Imperfections& imp = variant != VehicleVariant::kNominal ? sc.imperfections : none;
-  if (!plugin::apply_model_imperfections(s->m_, vehicle, imp, &why)) {
+  if (variant != VehicleVariant::kNominal &&
+      !plugin::apply_model_imperfections(s->m_, vehicle, sc.imperfections, &why)) {
     *error = sc.file + ": " + why;
     return nullptr;
   }

@@ -121,10 +121,9 @@ ImuParams mpu6050_defaults() {
 
 std::string validate_sensor_config(const SensorConfig& c, const control::EstimatorSettings& e, double timestep_s) {
   const double physics_hz = 1.0 / timestep_s;
-  const char* names[3] = {"fuselage", "top", "bottom"};
   for (int k = 0; k < 3; ++k)
     if (c.imu[k].rate_hz * timestep_s > 1.0 + 1e-9)
-      return std::string("imu ") + names[k] + " rate " + std::to_string(c.imu[k].rate_hz) +
+      return std::string("imu ") + kImuNames[k] + " rate " + std::to_string(c.imu[k].rate_hz) +
              " Hz is faster than the physics (" + std::to_string(physics_hz) + " Hz)";
   if (c.uwb.rate_hz * timestep_s > 1.0 + 1e-9) return "uwb rate is faster than the physics";
   const double max_latency = (control::kKfHistory - 1) / e.kf_rate_hz - 1.0 / e.kf_rate_hz;
@@ -147,7 +146,6 @@ control::EstimatorSettings estimator_settings_for(const SensorConfig& c, control
 bool SensorSuite::bind(const mjModel* m, const SensorConfig& config, std::string* error) {
   config_ = config;
   const char* gyros[3] = {"fuselage_gyro", "top_gyro", "bottom_gyro"};
-  const char* sites[3] = {"imu_fuselage", "imu_top", "imu_bottom"};
   for (int k = 0; k < 3; ++k) {
     const int g = mj_name2id(m, mjOBJ_SENSOR, gyros[k]);
     if (g < 0 || m->sensor_type[g] != mjSENS_GYRO) {
@@ -155,9 +153,9 @@ bool SensorSuite::bind(const mjModel* m, const SensorConfig& config, std::string
       return false;
     }
     gyro_adr_[k] = m->sensor_adr[g];
-    site_[k] = mj_name2id(m, mjOBJ_SITE, sites[k]);
+    site_[k] = mj_name2id(m, mjOBJ_SITE, kImuSiteNames[k]);
     if (site_[k] < 0 || m->sensor_objid[g] != site_[k]) {
-      *error = std::string("sensor '") + gyros[k] + "': must sit on site '" + sites[k] + "'";
+      *error = std::string("sensor '") + gyros[k] + "': must sit on site '" + kImuSiteNames[k] + "'";
       return false;
     }
   }

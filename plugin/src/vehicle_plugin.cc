@@ -110,8 +110,8 @@ int VehiclePlugin::sensor_size(const mjModel* m, int sensor_id) {
 }
 
 bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
-  const char* sites[3] = {"imu_fuselage", "imu_top", "imu_bottom"};
-  for (int k = 0; k < 3; ++k) imu_site_[k] = mj_name2id(m, mjOBJ_SITE, sites[k]);
+  for (int k = 0; k < 3; ++k) imu_site_[k] = mj_name2id(m, mjOBJ_SITE, kImuSiteNames[k]);
+  needs_estimate_ = false;
   n_plugin_sensors_ = 0;
   for (int i = 0; i < m->nsensor; ++i) {
     if (m->sensor_plugin[i] != instance_) continue;
@@ -135,6 +135,7 @@ bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
       return false;
     }
     plugin_sensors_[n_plugin_sensors_++] = BoundPluginSensor{info->kind, m->sensor_adr[i]};
+    needs_estimate_ |= info->kind >= PluginSensorKind::kEstimatePosition;
   }
   return true;
 }
@@ -142,7 +143,8 @@ bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
 void VehiclePlugin::compute_sensors(const mjModel* m, mjData* d) const {
   if (n_plugin_sensors_ == 0) return;
   const SensorState ss = sensors_enabled_ ? sensor_state(m, d) : SensorState{};
-  const control::Measurement est = estimate(m, d);
+  // The estimate only when an estimate sensor asks for it: it is a pass over every body.
+  const control::Measurement est = needs_estimate_ ? estimate(m, d) : control::Measurement{};
   for (int j = 0; j < n_plugin_sensors_; ++j) {
     const BoundPluginSensor& s = plugin_sensors_[j];
     mjtNum* out = d->sensordata + s.adr;
@@ -248,15 +250,6 @@ const RotorRunState& VehiclePlugin::rotor_run(const mjModel* m, const mjData* d)
 }
 ReferenceFeedforward& VehiclePlugin::feedforward(const mjModel* m, mjData* d) const {
   return *reinterpret_cast<ReferenceFeedforward*>(state(m, d) + PluginStateLayout::kFeedforward);
-}
-
-void VehiclePlugin::set_rotor_faults(const mjModel* m, mjData* d, const std::array<double, 6>& t_fail_s,
-                                     const std::array<double, 6>& thrust_scale) const {
-  RotorRunState& run = rotor_run(m, d);
-  for (int i = 0; i < 6; ++i) {
-    run.fault_time_s[i] = t_fail_s[i];
-    run.fault_thrust_scale[i] = thrust_scale[i];
-  }
 }
 
 control::ControllerState VehiclePlugin::controller_state(const mjModel* m, const mjData* d) const {

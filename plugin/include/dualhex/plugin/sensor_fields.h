@@ -29,7 +29,4 @@ const std::vector<SensorField>& sensor_fields();
 // "[0, 10] deg/s/sqrt(Hz)" / "(0, 1000] Hz", plus ", whole numbers" for integer fields.
 std::string sensor_field_range(const SensorField& f);
 
-// The names of the IMUs in config keys and scenario files, by index (fuselage, top, bottom).
-inline constexpr const char* kImuNames[3] = {"fuselage", "top", "bottom"};
-
 }  // namespace dualhex::plugin

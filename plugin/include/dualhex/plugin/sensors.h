@@ -80,6 +80,11 @@ struct Stuck {
 
 enum class SensingMode { kIdeal, kSensors };
 
+// The three IMUs by index: their names in config keys, scenario files and messages, and the
+// MJCF sites they sit on.
+inline constexpr const char* kImuNames[3] = {"fuselage", "top", "bottom"};
+inline constexpr const char* kImuSiteNames[3] = {"imu_fuselage", "imu_top", "imu_bottom"};
+
 struct SensorConfig {
   SensingMode mode = SensingMode::kIdeal;
   std::uint64_t seed = 1;

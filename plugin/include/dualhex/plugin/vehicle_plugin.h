@@ -84,13 +84,11 @@ class VehiclePlugin {
                    std::string* error);
 
   // --- per-run settings, in d->plugin_state ---------------------------------------------
+  // Rotor faults (from fault_time_s[i] on, rotor i makes fault_thrust_scale[i] of its thrust
+  // and drag) and imperfection scales; a fresh or reset mjData starts from the config's.
   RotorRunState& rotor_run(const mjModel* m, mjData* d) const;
   const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const;
   ReferenceFeedforward& feedforward(const mjModel* m, mjData* d) const;
-  // Rotor faults: from time t_fail_s[i] on, rotor i (0-based) makes thrust_scale[i] of its
-  // thrust and drag (a lost or damaged propeller).
-  void set_rotor_faults(const mjModel* m, mjData* d, const std::array<double, 6>& t_fail_s,
-                        const std::array<double, 6>& thrust_scale) const;
 
   // --- what it is and sees ----------------------------------------------------------------
   ControlMode mode() const { return mode_; }
@@ -144,6 +142,7 @@ class VehiclePlugin {
   control::Estimator estimator_;
   std::array<BoundPluginSensor, kPluginSensors.size()> plugin_sensors_{};
   int n_plugin_sensors_ = 0;
+  bool needs_estimate_ = false;     // an estimate_* sensor is bound
   int imu_site_[3] = {-1, -1, -1};  // imu_fuselage, imu_top, imu_bottom (ideal readings)
 };
 
