@@ -1,12 +1,16 @@
 // The fast forms of the aerodynamics (issue 17) against their definitions: wake_at_plane must
 // return bit for bit what the step-by-step integration detail::wake_at_plane_stepwise returns,
 // and the one-argument interference_factor (its inflow solution solved once) what the
-// two-argument form returns at the far wake. Tolerance: none (exact equality of the bits). The
+// two-argument form returns at the far wake. Tolerance: none (exact equality of the bits). These
 // fast forms only skip work whose outcome is certain and reuse values computed with the same
-// operations, so any difference is a bug, not rounding.
+// operations, so any difference is a bug, not rounding. The one exception is the inflow
+// solution, Newton's method against the definition's bisection, which agrees to rounding (its
+// test states the tolerance).
 #include "dualhex/controller/aerodynamics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -184,14 +188,20 @@ TEST(AeroFastPath, WakeAtPlaneMatchesStepwiseOnDegenerateInput) {
 
 // The inflow solution: every (u, w) on a grid over and past the clamps (u in [-0.6, 3.1], w in
 // [0, 4.1] in units of v_h), including the branch where the bracket starts below 0 (u < 0 with
-// w > 2.87), the hover point and the clamp edges, then random points: the same bits as the 60
-// halvings.
-TEST(AeroFastPath, InflowSolutionMatchesBisection) {
-  auto check = [](double u, double w) {
+// w > 2.87), the hover point and the clamp edges, then random points: Newton's root against the
+// 60 halvings. Tolerance 2e-15 (about 9 units in the last place at Lambda = 1): both end where
+// the computed f changes sign, which for a function of slope >= 1 lies within a few units in
+// the last place of the root; measured, the largest difference is 4.4e-16 (2 units).
+TEST(AeroFastPath, InflowSolutionNewtonAgreesWithBisection) {
+  double worst = 0.0;
+  auto check = [&](double u, double w) {
     double t0, l0, t1, l1;
     detail::inflow_solution(u, w, false, &t0, &l0);
     detail::inflow_solution(u, w, true, &t1, &l1);
-    return bits(t0) == bits(t1) && bits(l0) == bits(l1);
+    if (std::isnan(l0) || std::isnan(l1)) return std::isnan(l0) == std::isnan(l1) && bits(t0) == bits(t1);
+    const double diff = std::max(std::abs(l1 - l0), std::abs(t1 - t0));
+    worst = std::max(worst, diff);
+    return diff <= 2e-15;
   };
   int n = 0;
   for (int i = 0; i <= 370; ++i)
@@ -209,6 +219,7 @@ TEST(AeroFastPath, InflowSolutionMatchesBisection) {
   for (double u : {-0.5, -0.0, 0.0, 3.0, 1e-300, -1e-300, std::nan(""), -inf, inf})
     for (double w : {0.0, 4.0, 2.87, 1e-300, std::nan(""), inf}) ASSERT_TRUE(check(u, w)) << u << " " << w;
   EXPECT_GT(n, 100000);
+  std::printf("inflow: Newton against 60 halvings over %d points: largest difference %.3g\n", n, worst);
 }
 
 TEST(AeroFastPath, FarWakeInterferenceIsTheTwoArgumentForm) {

@@ -40,10 +40,13 @@ struct InflowSolution {
 };
 
 // t (p - 1) = p' - Lambda,  t = (Lambda - u) sqrt(w^2 + Lambda^2),  p' = p (1 + 1.5 lambda_h^2 w^2),
-// i.e. the root of f(L) = (p - 1)(L - u) sqrt(w^2 + L^2) - (p' - L), by 60 halvings of a
-// bracket. `fast` (issue 17) gives the same bits with about a third of the evaluations of f:
-// far from the root the outcome of a halving is certain, and only the halvings within a
-// certified window around it evaluate f (below). fast = false is the definition itself.
+// i.e. the root of f(L) = (p - 1)(L - u) sqrt(w^2 + L^2) - (p' - L) on the bracket [u, p'] (on
+// [0, p'] when that brackets a root: the branch of flow down through the disc).
+// fast = false is the definition: 60 halvings of the bracket. fast = true (what the simulation
+// uses, issue 17) is Newton's method on the same bracket, halving where a step would leave it.
+// f rises on the bracket with slope >= 1 (below), so both end within the rounding of f of the
+// one root: they agree to 4.4e-16 in Lambda and t over 176,000 points (tested, tolerance
+// 2 err(L)), and Newton takes 4-6 evaluations of f instead of 60.
 InflowSolution solve_inflow(double u, double w, bool fast) {
   const PropInflowConstants& c = prop_inflow();
   u = std::clamp(u, -0.5, 3.0);
@@ -52,32 +55,21 @@ InflowSolution solve_inflow(double u, double w, bool fast) {
   const double pm1 = c.p - 1.0;
   const double pp = c.p * (1.0 + 1.5 * c.lambda_h * c.lambda_h * w * w);
   auto f = [&](double L) { return pm1 * (L - u) * std::sqrt(w * w + L * L) - (pp - L); };
-  // f(u) = -(pp - u) < 0 (u <= 3 < pp); f(pp) >= 0. Prefer the branch Lambda >= 0 (flow down
-  // through the disc) when it brackets a root.
+  auto result = [&](double L) { return InflowSolution{std::clamp((pp - L) / pm1, 0.0, 2.0), L}; };
+  // f(u) = -(pp - u) < 0 (u <= 3 < pp); f(pp) >= 0.
   double lo = u, hi = std::max(pp, u);
   if (u < 0.0 && f(0.0) <= 0.0) lo = 0.0;
-  // Halvings at mid <= below certainly find f(mid) <= 0, at mid >= above certainly f(mid) > 0;
-  // only the others evaluate f. The definition: no certain outcome.
-  double below = -std::numeric_limits<double>::infinity(), above = std::numeric_limits<double>::infinity();
   if (fast && std::isfinite(u) && std::isfinite(w)) {
     // f increases on the bracket with slope >= 1: f' = 1 + (p - 1)(w^2 + 2L^2 - uL) / sqrt(w^2 + L^2),
     // and L(2L - u) >= 0 for L >= max(u, 0) (u >= 0, or lo = 0); when u < 0 and f(0) > 0 (the
     // bracket starts at u) w > p / (0.5 (p - 1)) = 2.87, so w^2 + 2L^2 - uL >= w^2 - u^2/8 > 0.
-    // The computed f at x is within err(x) of the true one: 36 units in the last place of its
-    // terms' magnitudes (it rounds 9 times), and err grows with x far slower than f (slope < 1e-13).
-    // So if the computed f(a) < -2 err(a), the true f is below -err(a) at a and falls faster than
-    // err grows to the left: every computed f left of a is negative. The same to the right of b
-    // with f(b) > 2 err(b). a and b are a Newton root estimate -/+ a few err; a window that
-    // does not certify leaves the definition's halvings as they are.
-    const double lo0 = lo, hi0 = hi;
-    auto err = [&](double x) {
-      return 4e-15 * (pm1 * std::abs(x - u) * std::sqrt(w * w + x * x) + pp + std::abs(x));
-    };
+    // So Newton converges from anywhere in the bracket once it stays there, and the bracket
+    // [nlo, nhi], narrowed by the sign of each f, catches a step that would leave it.
     // Start: the hover root Lambda = 1 moved by its slope in u, (p - 1) / (2p - 1).
-    double nlo = lo0, nhi = hi0, L = std::clamp(1.0 + u * pm1 / (2.0 * c.p - 1.0), lo0, hi0);
-    for (int i = 0; i < 12; ++i) {  // Newton, bisecting when a step leaves the bracket
+    double nlo = lo, nhi = hi, L = std::clamp(1.0 + u * pm1 / (2.0 * c.p - 1.0), lo, hi);
+    for (int i = 0; i < 16; ++i) {
       const double fL = f(L);
-      if (fL == 0.0) break;
+      if (fL == 0.0) return result(L);
       if (fL < 0.0) nlo = L; else nhi = L;
       const double S = std::sqrt(w * w + L * L);
       const double df = S > 0.0 ? 1.0 + pm1 * (S + (L - u) * L / S) : 1.0;
@@ -88,55 +80,16 @@ InflowSolution solve_inflow(double u, double w, bool fast) {
         continue;
       }
       L = next;
-      if (std::abs(step) <= 1e-15 * (1.0 + std::abs(L))) break;
+      // Quadratic convergence: a step this small leaves an error far below f's rounding.
+      if (std::abs(step) <= 1e-15 * (1.0 + std::abs(L))) return result(L);
     }
-    const double d = 4.0 * err(L) + 4e-15 * (1.0 + std::abs(L));
-    const double a = L - d, b = L + d;
-    const bool low_ok = a <= lo0 || f(a) < -2.0 * err(a);  // a left of the bracket: nothing to certify
-    const bool high_ok = b >= hi0 || f(b) > 2.0 * err(b);
-    if (low_ok && high_ok) {
-      below = a;
-      above = b;
-    }
+    // Not converged in 16 evaluations (never seen on the grid of the test): the definition.
   }
-  if (!fast) {
-    for (int i = 0; i < 60; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      if (f(mid) <= 0.0) lo = mid; else hi = mid;
-    }
-  } else {
-    // A halving that changes nothing (mid equals the end it would replace) repeats unchanged to
-    // the 60th: both loops stop there (same result).
-    int i = 0;
-    bool settled = false;
-    for (; i < 60; ++i) {  // the certain halvings, until the middle falls in the window
-      const double mid = 0.5 * (lo + hi);
-      if (mid <= below) {
-        settled = mid == lo;
-        if (settled) break;
-        lo = mid;
-      } else if (mid >= above) {
-        settled = mid == hi;
-        if (settled) break;
-        hi = mid;
-      } else {
-        break;
-      }
-    }
-    for (; i < 60 && !settled; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      if (mid <= below || (mid < above && f(mid) <= 0.0)) {
-        if (mid == lo) break;
-        lo = mid;
-      } else {
-        if (mid == hi) break;
-        hi = mid;
-      }
-    }
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (f(mid) <= 0.0) lo = mid; else hi = mid;
   }
-  const double L = 0.5 * (lo + hi);
-  const double t = std::clamp((pp - L) / pm1, 0.0, 2.0);
-  return {t, L};
+  return result(0.5 * (lo + hi));
 }
 
 InflowSolution solve_inflow(double u, double w) { return solve_inflow(u, w, true); }

@@ -168,10 +168,10 @@ InterferenceFactor interference_factor(double overlap_fraction, double wake_spee
 // thrust somewhat later). In units of v_h, with u = V_c / v_h, w = V_xy / v_h, p = lambda_p /
 // lambda_h = 3.311 and Lambda = lambda / lambda_h the total inflow:
 //   t (p - 1) = p (1 + 1.5 lambda_h^2 w^2) - Lambda,   t = (Lambda - u) sqrt(w^2 + Lambda^2),
-// solved for Lambda by bisection (60 halvings, then the factor t). Results: t = 1 exactly at
-// u = w = 0; dt/du = -1 / (2p - 1) = -0.178 at hover (1 m/s of climb at hover speed: -2.4 %,
-// 1 m/s of descent: +2.2 %); in-plane speed raises it (translational lift: +8.9 % at w = 1,
-// 7.7 m/s); 3 v_h of climb leaves 0.118, 0.5 v_h of descent gives 1.079.
+// solved for Lambda (the root of a function rising with slope >= 1 on its bracket), then the
+// factor t. Results: t = 1 exactly at u = w = 0; dt/du = -1 / (2p - 1) = -0.178 at hover
+// (1 m/s of climb at hover speed: -2.4 %, 1 m/s of descent: +2.2 %); in-plane speed raises it
+// (translational lift: +8.9 % at w = 1, 7.7 m/s); 3 v_h of climb leaves 0.118, 0.5 v_h of descent gives 1.079.
 // Validity and clamps: momentum theory holds for climb and for descent faster than 2 v_h, not in
 // the vortex-ring state between [L ch. 2]; u is clamped to [-0.5, 3] (the continuation of the
 // climb branch is used down to -0.5 v_h, 3.9 m/s of descent at hover speed: a linearisation
@@ -179,13 +179,13 @@ InterferenceFactor interference_factor(double overlap_fraction, double wake_spee
 // v_h <= 0 (rotor stopped) gives 1.
 double inflow_thrust_factor(double axial_climb_m_s, double inplane_speed_m_s,
                             double induced_velocity_hover_m_s);
-// Cost (issue 17): the bisection's outcome is certain far from the root (f is monotone on the
-// bracket), so only the halvings within a certified window around a Newton estimate evaluate
-// f; the result is bitwise that of the 60 halvings (detail::inflow_solution, tested).
+// Cost (issue 17): solved by Newton's method in the bracket (4-6 evaluations), which agrees
+// with the 60 halvings of the definition to the rounding of f (4.4e-16 measured;
+// detail::inflow_solution, tested).
 namespace detail {
 // The solution in units of v_h (u = V_c / v_h, w = V_xy / v_h, before the clamps): the thrust
-// factor t and the total inflow Lambda. fast = false: the 60 halvings exactly as defined;
-// true: what inflow_thrust_factor and inflow_ratio use.
+// factor t and the total inflow Lambda. fast = false: 60 halvings of the bracket, the
+// definition; true: Newton's method, what inflow_thrust_factor and inflow_ratio use.
 void inflow_solution(double u, double w, bool fast, double* thrust_factor, double* total_inflow);
 }  // namespace detail
 // p = lambda_p / lambda_h of the prop (above), for tests and documentation.
