@@ -3,6 +3,7 @@
 # from the MJCF, and the controller run inside mj_step. It links the very libmujoco that
 # FindMuJoCo found (never a static or second copy: MuJoCo's plugin table lives in it).
 add_library(dualhex_plugin SHARED
+  src/body_wrenches.cc
   src/engine_plugin.cc
   src/plugin_config.cc
   src/plugin_sensors.cc

@@ -104,9 +104,11 @@ struct Glue {
       double u[kMaxRotors];
       p->commands(m, d, u);
       PropulsionState* ps = p->propulsion(m, d);
-      p->apply_air(m, d, ps);  // the wind and the air's factors on the thrusts, before they are solved
+      BodyWrenches wrenches;  // summed per body, one mj_applyFT each (body_wrenches.h)
+      p->apply_air(m, d, ps, &wrenches);  // the wind and the air's factors on the thrusts, before they are solved
       p->rotors().solve(d, u, p->rotor_run(m, d), ps);
-      p->rotors().apply_reactions(m, d, p->rotor_run(m, d), *ps);
+      p->rotors().apply_reactions(m, d, p->rotor_run(m, d), *ps, &wrenches);
+      wrenches.apply(m, d);
     } else if (capability == mjPLUGIN_ACTUATOR) {
       p->rotors().thrust(d, p->rotor_run(m, d), *p->propulsion(m, d));
     } else if constexpr (P::kHasSensors) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <Eigen/Geometry>
 
@@ -243,7 +244,8 @@ void RotorSet::thrust(mjData* d, const RotorRunState& run, const PropulsionState
   for (int i = 0; i < n_; ++i) d->actuator_force[ids_[i].actuator] = thrust_N(d, i, run, ps);
 }
 
-void RotorSet::apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionState& ps) const {
+void RotorSet::apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionState& ps,
+                               BodyWrenches* wrenches) const {
   if (!config_.gyroscopic) return;
   // Each rotor carries spin momentum h = spin I_r w z (z its axis). Turning it with its body
   // (w_b x h) and spinning it up (spin I_r dw/dt z) takes torques whose reactions act on that
@@ -267,9 +269,7 @@ void RotorSet::apply_reactions(const mjModel* m, mjData* d, const RotorRunState&
       const Vec3 z_W(d->site_xmat[9 * s + 2], d->site_xmat[9 * s + 5], d->site_xmat[9 * s + 8]);
       torque_W += -w_W.cross(p.spin * I_r * speed(d, j) * z_W) - p.spin * I_r * ps.omega_dot_rad_s2[j] * z_W;
     }
-    mjtNum force[3] = {0, 0, 0};
-    mjtNum torque[3] = {torque_W.x(), torque_W.y(), torque_W.z()};
-    mj_applyFT(m, d, force, torque, d->xipos + 3 * b, b, d->qfrc_passive);
+    wrenches->add_torque(m, d, b, torque_W.data());
   }
 }
 
@@ -285,10 +285,12 @@ void RotorSet::advance(const mjModel* m, mjData* d, const RotorRunState& run, Pr
   ps->battery_soc = std::clamp(ps->battery_soc - I * dt / (3600.0 * config_.battery.capacity_Ah), 0.0, 1.0);
   ps->battery_charge_used_C += I * dt;
   ps->battery_energy_J += ps->battery_power_W * dt;
-  for (int k = kMaxDelaySteps - 1; k > 0; --k)
-    for (int i = 0; i < n_; ++i) ps->command_history[k][i] = ps->command_history[k - 1][i];
-  for (int k = kMaxDelaySteps; k > 0; --k)
-    for (int i = 0; i < n_; ++i) ps->telemetry_history[k][i] = ps->telemetry_history[k - 1][i];
+  // The delay lines move down one row (whole rows: the same values as a per-rotor copy, in one
+  // memmove instead of 200 scalar copies).
+  std::memmove(&ps->command_history[1][0], &ps->command_history[0][0],
+               sizeof(ps->command_history[0]) * (kMaxDelaySteps - 1));
+  std::memmove(&ps->telemetry_history[1][0], &ps->telemetry_history[0][0],
+               sizeof(ps->telemetry_history[0]) * kMaxDelaySteps);
   for (int i = 0; i < n_; ++i) {
     ps->command_history[0][i] = ps->command[i];
     double& w = d->act[ids_[i].act_adr];

@@ -22,12 +22,6 @@ Vec3 linear_velocity_W(const mjModel* m, const mjData* d, int type, int id) {
   return Vec3(res[3], res[4], res[5]);
 }
 
-void apply_force_W(const mjModel* m, mjData* d, const Vec3& f_W, const mjtNum* point, int body) {
-  mjtNum force[3] = {f_W.x(), f_W.y(), f_W.z()};
-  mjtNum torque[3] = {0, 0, 0};
-  mj_applyFT(m, d, force, torque, point, body, d->qfrc_passive);
-}
-
 // Bluff-body drag of a body with separate drag areas along its own z and in its xy plane:
 // F_B = -1/2 rho |v| diag(A_xy, A_xy, A_z) v_B, v the body's velocity relative to the air.
 Vec3 body_drag_W(const mjtNum* xmat, const Vec3& v_rel_W, double cda_xy, double cda_z, double rho) {
@@ -75,7 +69,7 @@ void VehicleAero::reset(AeroState* as) const {
 }
 
 void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run, AeroState* as,
-                        PropulsionState* ps) const {
+                        PropulsionState* ps, BodyWrenches* wrenches) const {
   const double rho = air_density_kg_m3_, R = rotor_radius_m_;
   const Vec3 wind_W = control::wind_velocity_W(config_.wind, as->wind, d->time);
   Vec3 total_W = Vec3::Zero();
@@ -116,12 +110,11 @@ void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, con
     if (torque_factor != thrust_factor) {
       const RotorParams& p = rotors.nominal(i);
       const Vec3 tau = -p.spin * p.kappa_m * static_thrust[i] * (torque_factor - thrust_factor) * axis[i];
-      mjtNum zero[3] = {0, 0, 0}, torque[3] = {tau.x(), tau.y(), tau.z()};
-      mj_applyFT(m, d, zero, torque, d->site_xpos + 3 * rotor_site_[i], m->site_bodyid[rotor_site_[i]], d->qfrc_passive);
+      wrenches->add_torque(m, d, m->site_bodyid[rotor_site_[i]], tau.data());
     }
     if (config_.rotor_drag) {
       const Vec3 h = control::rotor_h_force(axis[i], v_rel[i], omega[i], control::h_force_coefficient());
-      apply_force_W(m, d, h, d->site_xpos + 3 * rotor_site_[i], m->site_bodyid[rotor_site_[i]]);
+      wrenches->add_force_at(m, d, m->site_bodyid[rotor_site_[i]], h.data(), d->site_xpos + 3 * rotor_site_[i]);
       total_W += h;
     }
   }
@@ -133,7 +126,7 @@ void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, con
       const Vec3 v = linear_velocity_W(m, d, mjOBJ_BODY, b) - wind_W;
       const Vec3 f = k == 0 ? body_drag_W(d->xmat + 9 * b, v, a.fuselage_horizontal_cda_m2, a.fuselage_vertical_cda_m2, rho)
                             : body_drag_W(d->xmat + 9 * b, v, a.frame_horizontal_cda_m2, a.frame_vertical_cda_m2, rho);
-      apply_force_W(m, d, f, d->xipos + 3 * b, b);
+      wrenches->add_force_at(m, d, b, f.data(), d->xipos + 3 * b);
       total_W += f;
     }
   }

@@ -275,9 +275,9 @@ void VehiclePlugin::restart_wind(const mjModel* m, mjData* d) const {
   AeroState* as = reinterpret_cast<AeroState*>(state(m, d) + PluginStateLayout::kAero);
   aero_.reset(as);
 }
-void VehiclePlugin::apply_air(const mjModel* m, mjData* d, PropulsionState* ps) const {
+void VehiclePlugin::apply_air(const mjModel* m, mjData* d, PropulsionState* ps, BodyWrenches* wrenches) const {
   AeroState* as = reinterpret_cast<AeroState*>(state(m, d) + PluginStateLayout::kAero);
-  aero_.apply(m, d, rotors_, rotor_run(m, d), as, ps);
+  aero_.apply(m, d, rotors_, rotor_run(m, d), as, ps, wrenches);
 }
 void VehiclePlugin::advance_air(const mjModel* m, mjData* d) const {
   aero_.advance(m, d, reinterpret_cast<AeroState*>(state(m, d) + PluginStateLayout::kAero));

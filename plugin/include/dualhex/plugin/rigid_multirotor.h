@@ -75,7 +75,7 @@ class RigidMultirotor {
     return *reinterpret_cast<const RotorRunState*>(state(m, d));
   }
   // No aerodynamics on the comparison vehicles (docs/efficiency.md says why it does not matter there).
-  void apply_air(const mjModel*, mjData*, PropulsionState*) const {}
+  void apply_air(const mjModel*, mjData*, PropulsionState*, BodyWrenches*) const {}
   void advance_air(const mjModel*, mjData*) const {}
   // The commands the rotors follow now (the controller's, or d->ctrl without one).
   void commands(const mjModel* m, const mjData* d, double* u) const;

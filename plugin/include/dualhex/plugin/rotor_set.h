@@ -27,6 +27,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "dualhex/plugin/body_wrenches.h"
 #include "dualhex/plugin/plugin_config.h"
 #include "dualhex/plugin/rotor_model.h"
 #include "dualhex/plugin/sensors.h"
@@ -128,8 +129,9 @@ class RotorSet {
   void start_at_speed(mjData* d, double omega_rad_s, const RotorRunState& run, PropulsionState* ps) const;
   // ESCs, motors and battery at this instant for commands u[0..N-1] (the PASSIVE compute).
   void solve(const mjData* d, const double* u, const RotorRunState& run, PropulsionState* ps) const;
-  // Adds the gyroscopic and spin-up reactions to d->qfrc_passive (after solve).
-  void apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionState& ps) const;
+  // Adds the gyroscopic and spin-up reactions to *wrenches (after solve; the caller applies them).
+  void apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionState& ps,
+                       BodyWrenches* wrenches) const;
   // dw/dt of every rotor into d->act_dot (as solved).
   void act_dot(mjData* d, const PropulsionState& ps) const;
   // Every rotor's thrust into d->actuator_force.

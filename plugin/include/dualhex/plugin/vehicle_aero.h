@@ -61,9 +61,9 @@ class VehicleAero {
 
   void reset(AeroState* as) const;
   // Factors into ps->aero_thrust_factor / aero_torque_factor (the slipstreams' also into as),
-  // forces into qfrc_passive (PASSIVE compute).
+  // forces and torques into *wrenches (PASSIVE compute; the caller applies them).
   void apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run, AeroState* as,
-             PropulsionState* ps) const;
+             PropulsionState* ps, BodyWrenches* wrenches) const;
   // One turbulence step (advance).
   void advance(const mjModel* m, const mjData* d, AeroState* as) const;
 

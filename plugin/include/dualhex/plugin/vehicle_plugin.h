@@ -136,7 +136,7 @@ class VehiclePlugin {
   void run_controller(const mjModel* m, mjData* d) const;
   void compute_sensors(const mjModel* m, mjData* d) const;
   // The air before the rotors are solved (PASSIVE compute), and its step (advance).
-  void apply_air(const mjModel* m, mjData* d, PropulsionState* ps) const;
+  void apply_air(const mjModel* m, mjData* d, PropulsionState* ps, BodyWrenches* wrenches) const;
   void advance_air(const mjModel* m, mjData* d) const;
 
  private:
