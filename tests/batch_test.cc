@@ -3,6 +3,7 @@
 // heavier vehicle (hover thrust = new m g), and the sweep's own definition of its samples.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <stdexcept>
 
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/batch.h"
+#include "runner/model_loader.h"
+#include "runner/run.h"
 #include "runner/sweep.h"
 
 namespace fs = std::filesystem;
@@ -99,6 +102,20 @@ TEST_F(BatchTest, OneAndTwoThreadsGiveByteIdenticalOutputs) {
               summary_without_timing(dir_ / "j2" / r / "summary.json")) << r;
   }
   EXPECT_EQ(without_wall_time(read(dir_ / "j1" / "batch.csv")), without_wall_time(read(dir_ / "j2" / "batch.csv")));
+}
+
+// A batch compiles each model once and copies it for every run (ModelCache); its runs must be
+// the runs dualhex-sim run makes alone, which compile the file: the same trace.csv bytes.
+TEST_F(BatchTest, BatchRunsEqualLoneRuns) {
+  std::string error;
+  ASSERT_EQ(run_batch(options("batch", 1), &error), 0) << error;
+  for (const std::string& r : {"hover", "yaw"}) {
+    Scenario sc;
+    ASSERT_TRUE(load_scenario((dir_ / (r + ".xml")).string(), &sc, &error)) << error;
+    RunResult result;
+    ASSERT_TRUE(run_scenario(sc, VehicleVariant::kNominal, (dir_ / ("lone_" + r)).string(), &result, &error)) << error;
+    EXPECT_TRUE(read(dir_ / "batch" / r / "trace.csv") == read(dir_ / ("lone_" + r) / "trace.csv")) << r;
+  }
 }
 
 // An exception inside one run (injected before it starts) costs that run only: the batch
@@ -238,4 +255,39 @@ TEST_F(BatchTest, BadSweepsNameTheField) {
   EXPECT_NE(error.find("--shard"), std::string::npos) << error;
 }
 
+}  // namespace
+
+namespace {
+// The batch's model cache (model_loader.h) hands out copies equal to a fresh compile: every
+// byte of the model's buffer and of its sizes (mjModel's arrays all live in the buffer), the
+// timestep as asked; another plugin config is another model; a failed load is not kept.
+TEST(ModelCache, CopiesEqualAFreshCompile) {
+  const std::string scene = std::string(DUALHEX_SOURCE_DIR) + "/models/scene.xml";
+  std::string error;
+  ModelCache cache;
+  mjModel* fresh = load_model(scene, 0.001, &error);
+  ASSERT_NE(fresh, nullptr) << error;
+  for (int k = 0; k < 2; ++k) {  // the first load compiles, the second copies
+    mjModel* m = cache.load(scene, 0.001, &error);
+    ASSERT_NE(m, nullptr) << error;
+    EXPECT_EQ(m->nbuffer, fresh->nbuffer);
+    EXPECT_EQ(m->nq, fresh->nq);
+    EXPECT_EQ(m->nplugin, fresh->nplugin);
+    EXPECT_EQ(std::memcmp(m->buffer, fresh->buffer, static_cast<size_t>(fresh->nbuffer)), 0) << "load " << k;
+    mj_deleteModel(m);
+  }
+  mjModel* coarse = cache.load(scene, 0.002, &error);
+  ASSERT_NE(coarse, nullptr) << error;
+  EXPECT_EQ(coarse->opt.timestep, 0.002);
+  mj_deleteModel(coarse);
+  // tau_esc is a dualhex.vehicle config key: the cache must not hand out the default model.
+  mjModel* edited = cache.load(scene, 0.001, &error, {{"tau_esc", "0.01"}});
+  ASSERT_NE(edited, nullptr) << error;
+  EXPECT_NE(std::memcmp(edited->buffer, fresh->buffer, static_cast<size_t>(fresh->nbuffer)), 0);
+  mj_deleteModel(edited);
+  mj_deleteModel(fresh);
+  error.clear();
+  EXPECT_EQ(cache.load("/nonexistent/model.xml", 0.001, &error), nullptr);
+  EXPECT_NE(error.find("/nonexistent/model.xml"), std::string::npos) << error;
+}
 }  // namespace

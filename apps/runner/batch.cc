@@ -220,6 +220,7 @@ int run_batch(const BatchOptions& o, std::string* error) {
   std::vector<std::string> errors(mine.size());
   std::vector<char> internal(mine.size(), 0);  // the run threw: not bad input, a failed run
   std::atomic<size_t> next{0};
+  ModelCache models;  // each model file compiled once for all the runs
   Progress progress;
   progress.total = mine.size();
   auto worker = [&]() {
@@ -230,7 +231,8 @@ int run_batch(const BatchOptions& o, std::string* error) {
       bool ok = false;
       try {
         if (o.before_run) o.before_run(run);
-        ok = run_scenario(run.scenario, run.variant, (fs::path(o.out_dir) / run.name).string(), &result, &err);
+        ok = run_scenario(run.scenario, run.variant, (fs::path(o.out_dir) / run.name).string(), &result, &err,
+                          RunSinks{nullptr, nullptr, true, &models});
       } catch (const std::exception& e) {
         err = std::string("internal error: ") + e.what();
         internal[k] = 1;

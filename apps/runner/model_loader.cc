@@ -64,4 +64,29 @@ mjModel* load_model(const std::string& path, double timestep_s, std::string* err
   return m;
 }
 
+mjModel* ModelCache::load(const std::string& path, double timestep_s, std::string* error,
+                          const std::map<std::string, std::string>& plugin_config) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const mjModel* compiled = nullptr;
+  for (const Entry& e : entries_)
+    if (e.path == path && e.plugin_config == plugin_config) compiled = e.model.get();
+  if (!compiled) {
+    mjModel* m = load_model(path, timestep_s, error, plugin_config);
+    if (!m) return nullptr;
+    Entry e;
+    e.path = path;
+    e.plugin_config = plugin_config;
+    e.model.reset(m);
+    entries_.push_back(std::move(e));
+    compiled = m;
+  }
+  mjModel* copy = mj_copyModel(nullptr, compiled);
+  if (!copy) {
+    *error = path + ": mj_copyModel failed";
+    return nullptr;
+  }
+  copy->opt.timestep = timestep_s;
+  return copy;
+}
+
 }  // namespace dualhex::runner

@@ -69,7 +69,7 @@ const char* variant_name(VehicleVariant v) {
 
 bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string& out_dir, RunResult* result,
                   std::string* error, const RunSinks& sinks) {
-  std::unique_ptr<Simulation> sim = Simulation::create(sc, variant, error);
+  std::unique_ptr<Simulation> sim = Simulation::create(sc, variant, error, sinks.models);
   if (!sim) return false;
   const bool files = sinks.write_files;
   const std::filesystem::path dir(out_dir);

@@ -32,6 +32,7 @@ struct RunSinks {
   StepObserver observer;     // may be empty
   TraceSink trace;           // may be empty
   bool write_files = true;   // false: out_dir is not used; nothing is written
+  ModelCache* models = nullptr;  // a batch's compiled models (model_loader.h); null: compile the file
 };
 
 // Returns false with *error on bad input (nothing written then). A flight that fails its

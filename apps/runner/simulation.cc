@@ -61,12 +61,14 @@ std::string guarded_integrate_forwarded(const mjModel* m, mjData* d) {
 
 }  // namespace
 
-std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVariant variant, std::string* error) {
+std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVariant variant, std::string* error,
+                                               ModelCache* models) {
   runner::install_error_handlers();
   std::unique_ptr<Simulation> s(new Simulation());
   s->sc_ = sc;
   s->variant_ = variant;
-  s->m_ = load_model(sc.model_path, sc.timestep_s, error, sc.plugin_config);
+  s->m_ = models ? models->load(sc.model_path, sc.timestep_s, error, sc.plugin_config)
+                 : load_model(sc.model_path, sc.timestep_s, error, sc.plugin_config);
   if (!s->m_) return nullptr;
   std::string why;
   // The controller gets the nominal vehicle, read from an mjData made before any imperfection

@@ -12,6 +12,7 @@
 
 #include "dualhex/plugin/vehicle_plugin.h"
 #include "runner/flight_core.h"
+#include "runner/model_loader.h"
 #include "runner/scenario.h"
 
 namespace dualhex::runner {
@@ -55,7 +56,9 @@ class Simulation {
  public:
   // Loads the model, attaches the plugin and the controller, applies the variant's
   // imperfections, sets the initial state. nullptr and *error on bad input.
-  static std::unique_ptr<Simulation> create(const Scenario& sc, VehicleVariant variant, std::string* error);
+  // models: a batch's compiled models (model_loader.h); null compiles the file.
+  static std::unique_ptr<Simulation> create(const Scenario& sc, VehicleVariant variant, std::string* error,
+                                            ModelCache* models = nullptr);
   ~Simulation();
 
   const mjModel* model() const { return m_; }
