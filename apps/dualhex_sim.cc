@@ -110,6 +110,9 @@ int cli_main(int argc, char** argv) {
   batch->add_flag("--both-vehicles", batch_opts.both_vehicles,
                   "Fly each plain scenario twice, on the nominal and on the imperfect vehicle");
   batch->add_flag("--quiet,-q", batch_opts.quiet, "No final table");
+  bool no_trace = false;
+  batch->add_flag("--no-trace", no_trace,
+                  "Write each run's summary.json only, no trace.csv (a 30 s flight's trace is 2.8 MB)");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -137,6 +140,7 @@ int cli_main(int argc, char** argv) {
     batch_opts.shard_count = n;
     if (batch_vehicle == "imperfect") batch_opts.vehicle = VehicleVariant::kImperfect;
     if (batch_vehicle == "nominal") batch_opts.vehicle = VehicleVariant::kNominal;
+    batch_opts.write_traces = !no_trace;
     std::string error;
     const int rc = dualhex::runner::run_batch(batch_opts, &error);
     if (rc == kExitBadInput) return bad_input(error);

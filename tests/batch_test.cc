@@ -118,6 +118,22 @@ TEST_F(BatchTest, BatchRunsEqualLoneRuns) {
   }
 }
 
+// --no-trace (BatchOptions::write_traces = false): no trace.csv anywhere, and the same
+// summaries and tables as a batch that writes them.
+TEST_F(BatchTest, NoTraceWritesTheSameSummariesOnly) {
+  std::string error;
+  ASSERT_EQ(run_batch(options("traced", 2), &error), 0) << error;
+  BatchOptions o = options("summaries", 2);
+  o.write_traces = false;
+  ASSERT_EQ(run_batch(o, &error), 0) << error;
+  for (const std::string& r : {"hover", "yaw", "mass_0000", "rnd_0002"}) {
+    EXPECT_FALSE(fs::exists(dir_ / "summaries" / r / "trace.csv")) << r;
+    EXPECT_EQ(summary_without_timing(dir_ / "traced" / r / "summary.json"),
+              summary_without_timing(dir_ / "summaries" / r / "summary.json")) << r;
+  }
+  EXPECT_EQ(without_wall_time(read(dir_ / "traced" / "batch.csv")), without_wall_time(read(dir_ / "summaries" / "batch.csv")));
+}
+
 // An exception inside one run (injected before it starts) costs that run only: the batch
 // finishes the others, writes its table with the failed run's row ("error", "internal
 // error: ..."), and exits 1 (a failed run), not 2 (bad input), never with a crash.

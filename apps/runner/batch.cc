@@ -232,7 +232,7 @@ int run_batch(const BatchOptions& o, std::string* error) {
       try {
         if (o.before_run) o.before_run(run);
         ok = run_scenario(run.scenario, run.variant, (fs::path(o.out_dir) / run.name).string(), &result, &err,
-                          RunSinks{nullptr, nullptr, true, &models});
+                          RunSinks{nullptr, nullptr, true, &models, o.write_traces});
       } catch (const std::exception& e) {
         err = std::string("internal error: ") + e.what();
         internal[k] = 1;

@@ -22,6 +22,9 @@ struct BatchOptions {
   std::optional<VehicleVariant> vehicle; // overrides the scenarios' variant (not sweep samples)
   bool both_vehicles = false;            // each plain scenario on the nominal and the imperfect vehicle
   bool quiet = false;                    // no final table
+  // false: each run writes summary.json only. A 30 s paper circle's trace.csv is 2.8 MB, so a
+  // 1000-run Monte Carlo keeps 2.8 GB of traces; the metrics and batch tables are the same.
+  bool write_traces = true;
   // Called before each run in its worker (tests inject a failure with it: an exception from
   // a run must cost that run only, never the batch's table).
   std::function<void(const RunSpec&)> before_run;
@@ -30,7 +33,8 @@ struct BatchOptions {
 // The full, ordered run list of the inputs (before sharding). Names are unique.
 bool expand_inputs(const BatchOptions& o, std::vector<RunSpec>* runs, std::string* error);
 
-// Runs the batch; writes DIR/<name>/{trace.csv,summary.json}, DIR/batch.csv, DIR/batch.json.
+// Runs the batch; writes DIR/<name>/{trace.csv,summary.json} (trace.csv unless write_traces is
+// false), DIR/batch.csv, DIR/batch.json.
 // Returns the exit code: 0 all passed, 1 a run failed or diverged, 2 bad input (*error set).
 int run_batch(const BatchOptions& o, std::string* error);
 

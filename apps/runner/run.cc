@@ -72,6 +72,7 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
   std::unique_ptr<Simulation> sim = Simulation::create(sc, variant, error, sinks.models);
   if (!sim) return false;
   const bool files = sinks.write_files;
+  const bool trace_file = files && sinks.write_trace;
   const std::filesystem::path dir(out_dir);
   TraceWriter trace;
   if (files) {
@@ -82,7 +83,7 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
     std::error_code ec;
     std::filesystem::remove(dir / "summary.json", ec);
     std::filesystem::remove(dir / "trace.csv", ec);
-    if (!trace.open((dir / "trace.csv").string(), error)) return false;
+    if (trace_file && !trace.open((dir / "trace.csv").string(), error)) return false;
   }
   std::vector<double> row;  // one trace row, for the file and the sink alike
 
@@ -110,8 +111,8 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
   for (;; ++k) {
     if (k % trace_every == 0 || k == steps || battery_end_t) {
       const Sample s = sim->sample();
-      TraceWriter::row(s, &row);
-      if (files) trace.write_row(row);
+      if (trace_file || sinks.trace) TraceWriter::row(s, &row);
+      if (trace_file) trace.write_row(row);
       if (sinks.trace) sinks.trace(row);
       metrics.add(s);
       monitor.add_sample(s);
@@ -153,7 +154,7 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
              std::to_string(sim->divergence()->t_s) + " s): " + sim->divergence()->cause;
     return false;
   }
-  if (files && !trace.finish(error)) return false;
+  if (trace_file && !trace.finish(error)) return false;
 
   std::map<std::string, double> m = metrics.finish(wall_s, sim->time());
   m["lost_control"] = monitor.lost_control() ? 1.0 : 0.0;

@@ -33,6 +33,7 @@ struct RunSinks {
   TraceSink trace;           // may be empty
   bool write_files = true;   // false: out_dir is not used; nothing is written
   ModelCache* models = nullptr;  // a batch's compiled models (model_loader.h); null: compile the file
+  bool write_trace = true;   // false: summary.json only (with write_files); metrics are the same
 };
 
 // Returns false with *error on bad input (nothing written then). A flight that fails its

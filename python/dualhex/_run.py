@@ -82,7 +82,7 @@ class BatchResult:
         return f"<dualhex.BatchResult {len(self.runs)} runs, {n} passed>"
 
 
-def batch(inputs, jobs=2, out_dir=None, vehicle=None, both_vehicles=False, shard=(1, 1)):
+def batch(inputs, jobs=2, out_dir=None, vehicle=None, both_vehicles=False, shard=(1, 1), traces=True):
     """Flies scenario files and sweep files (<sweep> root) JOBS at a time in C++ threads, as
     dualhex-sim batch does; returns a BatchResult. Results do not depend on jobs.
 
@@ -90,6 +90,8 @@ def batch(inputs, jobs=2, out_dir=None, vehicle=None, both_vehicles=False, shard
     (--vehicle); both_vehicles: each plain scenario on both (--both-vehicles); shard: (I, N),
     the I-th of N slices of the run list (--shard I/N). out_dir: keep every run's trace.csv and
     summary.json there with batch.csv and batch.json; None: a temporary folder, removed.
+    traces=False: the runs write summary.json only (--no-trace; a 30 s flight's trace.csv is
+    2.8 MB).
     Bad input raises ValueError with the runner's messages. Progress lines go to stderr.
     """
     if isinstance(inputs, (str, os.PathLike)):
@@ -101,7 +103,8 @@ def batch(inputs, jobs=2, out_dir=None, vehicle=None, both_vehicles=False, shard
     shard_index, shard_count = shard
     folder = tempfile.mkdtemp(prefix="dualhex-batch.") if out_dir is None else os.fspath(out_dir)
     try:
-        rc, error = core().batch(inputs, folder, jobs, shard_index, shard_count, vehicle, both_vehicles, True)
+        rc, error = core().batch(inputs, folder, jobs, shard_index, shard_count, vehicle, both_vehicles, True,
+                                 traces)
         table_path = os.path.join(folder, "batch.json")
         table = None
         if os.path.exists(table_path):

@@ -88,7 +88,8 @@ nb::tuple run(const Scenario& sc, const std::optional<std::string>& vehicle, con
 
 // runner::run_batch; returns (exit code 0/1/2 as dualhex-sim batch, error text).
 nb::tuple batch(const std::vector<std::string>& inputs, const std::string& out_dir, int jobs, int shard_index,
-                int shard_count, const std::optional<std::string>& vehicle, bool both_vehicles, bool quiet) {
+                int shard_count, const std::optional<std::string>& vehicle, bool both_vehicles, bool quiet,
+                bool traces) {
   runner::BatchOptions o;
   o.inputs = inputs;
   o.out_dir = out_dir;
@@ -98,6 +99,7 @@ nb::tuple batch(const std::vector<std::string>& inputs, const std::string& out_d
   o.vehicle = parse_vehicle(vehicle);
   o.both_vehicles = both_vehicles;
   o.quiet = quiet;
+  o.write_traces = traces;
   std::string error, internal;
   int rc = 2;
   {
@@ -121,7 +123,7 @@ void bind_run(nb::module_& m) {
         "runner::run_scenario: (summary JSON, pass, verdict, trace[columns, rows])");
   m.def("batch", &batch, nb::arg("inputs"), nb::arg("out_dir"), nb::arg("jobs") = 1, nb::arg("shard_index") = 1,
         nb::arg("shard_count") = 1, nb::arg("vehicle").none() = nb::none(), nb::arg("both_vehicles") = false,
-        nb::arg("quiet") = true, "runner::run_batch: (exit code, error)");
+        nb::arg("quiet") = true, nb::arg("traces") = true, "runner::run_batch: (exit code, error)");
 }
 
 }  // namespace dualhex::python

@@ -153,6 +153,11 @@ def test_batch_jobs_do_not_change_results(tmp_path):
     # Without out_dir the table comes back and nothing is kept.
     kept = dualhex.batch(files[:1], jobs=2)
     assert kept.out_dir is None and table(kept) == table(one)[:1]
+    # traces=False (--no-trace): the same table, and no trace.csv written.
+    lean = dualhex.batch(files, jobs=2, out_dir=tmp_path / "lean", traces=False)
+    assert table(lean) == table(one)
+    assert not any((tmp_path / "lean" / r["name"] / "trace.csv").exists() for r in lean.runs)
+    assert all((tmp_path / "lean" / r["name"] / "summary.json").exists() for r in lean.runs)
 
 
 def test_batch_bad_input_names_the_file(tmp_path):
