@@ -76,8 +76,9 @@ if [[ "$MC_SAMPLES" != 1000 ]]; then
   sed "s/samples=\"1000\"/samples=\"$MC_SAMPLES\"/; s#\"\.\./scenarios/#\"$ROOT/scenarios/#" "$mc_sweep" >"$WORK/mc.xml"
   mc_sweep="$WORK/mc.xml"
 fi
-dualhex_log bench "Monte Carlo: $MC_SAMPLES paper circles, dualhex-sim batch -j $MC_JOBS"
-/usr/bin/time -v -o "$WORK/time_mc.txt" "$SIM" batch "$mc_sweep" -j "$MC_JOBS" --out "$WORK/mc" -q \
+# --no-trace: summaries only, as a user keeps a 1000-run sweep (its traces would be 2.8 GB).
+dualhex_log bench "Monte Carlo: $MC_SAMPLES paper circles, dualhex-sim batch -j $MC_JOBS --no-trace"
+/usr/bin/time -v -o "$WORK/time_mc.txt" "$SIM" batch "$mc_sweep" -j "$MC_JOBS" --no-trace --out "$WORK/mc" -q \
   2>"$WORK/mc.stderr" || true
 cp "$WORK/mc/batch.json" "$WORK/mc_batch.json" 2>/dev/null || true
 rm -rf "$WORK/mc"

@@ -310,7 +310,7 @@ def main():
     r = div(j2, j1)
     L.append("| -j2 / -j1 throughput | %s | >= 1.85: %s |" % (fmt(r), verdict(r is not None and r >= 1.85)))
     if mc:
-        L.append("| Monte Carlo: %d paper circles, `dualhex-sim batch -j 2` | %s s wall (%s runs/min), %d passed; "
+        L.append("| Monte Carlo: %d paper circles, `dualhex-sim batch -j 2 --no-trace` | %s s wall (%s runs/min), %d passed; "
                  "CPU %s s = %s s per run, util %s; idle 2 cores: ~%s s | <= 60 s: %s |" % (
                      mc["runs"], fmt(mc["wall_s"], 1), fmt(mc["runs_per_min"], 1), mc["passed"], fmt(mc["cpu_s"], 0),
                      fmt(mc["cpu_s_per_run"], 3), fmt(mc["cpu_util"]), fmt(mc["idle_2_core_estimate_s"], 0),
