@@ -31,16 +31,23 @@ TEST(Rng, SeededSequencesAndNormalMoments) {
     differs = differs || x != z;
   }
   EXPECT_TRUE(differs);
-  // 2e5 deviates: mean within 0.01, variance within 0.02 of N(0, 1) (about 4 sigma).
-  double s1 = 0, s2 = 0;
+  // 2e5 deviates: mean within 0.01, variance within 0.02 of N(0, 1) (about 4 sigma), the fourth
+  // moment 3 within 0.09 (4 sigma of sqrt(96 / n)), and consecutive deviates uncorrelated:
+  // lag-1 correlation within 0.01 (4.5 sigma of 1/sqrt(n)).
+  double s1 = 0, s2 = 0, s4 = 0, lag = 0, prev = 0;
   const int n = 200000;
   for (int i = 0; i < n; ++i) {
     const double v = plugin::rng_normal(a);
     s1 += v;
     s2 += v * v;
+    s4 += v * v * v * v;
+    lag += v * prev;
+    prev = v;
   }
   EXPECT_NEAR(s1 / n, 0.0, 0.01);
   EXPECT_NEAR(s2 / n, 1.0, 0.02);
+  EXPECT_NEAR(s4 / n, 3.0, 0.09);
+  EXPECT_NEAR(lag / n, 0.0, 0.01);
 }
 
 // A hovering vehicle in sensors mode.
