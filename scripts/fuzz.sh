@@ -87,6 +87,7 @@ SOURCES=(
   plugin/src/vehicle_model.cc
   plugin/src/sensor_fields.cc
   plugin/src/rotor_set.cc
+  plugin/src/body_wrenches.cc
   plugin/src/rotor_model.cc
   plugin/src/plugin_config.cc
   controller/src/geometry.cc
