@@ -46,7 +46,7 @@ struct InflowSolution {
 // uses, issue 17) is Newton's method on the same bracket, halving where a step would leave it.
 // f rises on the bracket with slope >= 1 (below), so both end within the rounding of f of the
 // one root: they agree to 4.4e-16 in Lambda and t over 176,000 points (tested, tolerance
-// 2 err(L)), and Newton takes 4-6 evaluations of f instead of 60.
+// 2e-15), and Newton takes a few evaluations of f instead of 60.
 InflowSolution solve_inflow(double u, double w, bool fast) {
   const PropInflowConstants& c = prop_inflow();
   u = std::clamp(u, -0.5, 3.0);
@@ -83,7 +83,7 @@ InflowSolution solve_inflow(double u, double w, bool fast) {
       // Quadratic convergence: a step this small leaves an error far below f's rounding.
       if (std::abs(step) <= 1e-15 * (1.0 + std::abs(L))) return result(L);
     }
-    // Not converged in 16 evaluations (never seen on the grid of the test): the definition.
+    // Not converged in 16 evaluations: the definition.
   }
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);

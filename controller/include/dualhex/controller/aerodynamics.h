@@ -179,7 +179,7 @@ InterferenceFactor interference_factor(double overlap_fraction, double wake_spee
 // v_h <= 0 (rotor stopped) gives 1.
 double inflow_thrust_factor(double axial_climb_m_s, double inplane_speed_m_s,
                             double induced_velocity_hover_m_s);
-// Cost (issue 17): solved by Newton's method in the bracket (4-6 evaluations), which agrees
+// Cost (issue 17): solved by Newton's method in the bracket (a few evaluations), which agrees
 // with the 60 halvings of the definition to the rounding of f (4.4e-16 measured;
 // detail::inflow_solution, tested).
 namespace detail {
