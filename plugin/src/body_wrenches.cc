@@ -1,6 +1,9 @@
 #include "dualhex/plugin/body_wrenches.h"
 
 namespace dualhex::plugin {
+namespace {
+constexpr mjtNum kZero[3] = {0, 0, 0};
+}  // namespace
 
 int BodyWrenches::slot(int body) {
   for (int k = 0; k < n_; ++k)
@@ -14,40 +17,28 @@ void BodyWrenches::add_force_at(const mjModel* m, mjData* d, int body, const dou
                                 const double point_W[3]) {
   const int k = slot(body);
   if (k < 0) {
-    mjtNum f[3] = {force_W[0], force_W[1], force_W[2]}, t[3] = {0, 0, 0}, p[3] = {point_W[0], point_W[1], point_W[2]};
-    mj_applyFT(m, d, f, t, p, body, d->qfrc_passive);
+    mj_applyFT(m, d, force_W, kZero, point_W, body, d->qfrc_passive);
     return;
   }
-  const mjtNum* c = d->xipos + 3 * body;
-  const double r[3] = {point_W[0] - c[0], point_W[1] - c[1], point_W[2] - c[2]};
-  double* f = force_W_[k];
-  double* t = torque_W_[k];
-  f[0] += force_W[0];
-  f[1] += force_W[1];
-  f[2] += force_W[2];
-  t[0] += r[1] * force_W[2] - r[2] * force_W[1];
-  t[1] += r[2] * force_W[0] - r[0] * force_W[2];
-  t[2] += r[0] * force_W[1] - r[1] * force_W[0];
+  mjtNum r[3], moment[3];
+  mju_sub3(r, point_W, d->xipos + 3 * body);
+  mju_cross(moment, r, force_W);
+  mju_addTo3(force_W_[k], force_W);
+  mju_addTo3(torque_W_[k], moment);
 }
 
 void BodyWrenches::add_torque(const mjModel* m, mjData* d, int body, const double torque_W[3]) {
   const int k = slot(body);
   if (k < 0) {
-    mjtNum f[3] = {0, 0, 0}, t[3] = {torque_W[0], torque_W[1], torque_W[2]};
-    mj_applyFT(m, d, f, t, d->xipos + 3 * body, body, d->qfrc_passive);
+    mj_applyFT(m, d, kZero, torque_W, d->xipos + 3 * body, body, d->qfrc_passive);
     return;
   }
-  double* t = torque_W_[k];
-  t[0] += torque_W[0];
-  t[1] += torque_W[1];
-  t[2] += torque_W[2];
+  mju_addTo3(torque_W_[k], torque_W);
 }
 
 void BodyWrenches::apply(const mjModel* m, mjData* d) const {
   for (int k = 0; k < n_; ++k) {
-    mjtNum f[3] = {force_W_[k][0], force_W_[k][1], force_W_[k][2]};
-    mjtNum t[3] = {torque_W_[k][0], torque_W_[k][1], torque_W_[k][2]};
-    mj_applyFT(m, d, f, t, d->xipos + 3 * body_[k], body_[k], d->qfrc_passive);
+    mj_applyFT(m, d, force_W_[k], torque_W_[k], d->xipos + 3 * body_[k], body_[k], d->qfrc_passive);
   }
 }
 

@@ -171,7 +171,8 @@ InterferenceFactor interference_factor(double overlap_fraction, double wake_spee
 // solved for Lambda (the root of a function rising with slope >= 1 on its bracket), then the
 // factor t. Results: t = 1 exactly at u = w = 0; dt/du = -1 / (2p - 1) = -0.178 at hover
 // (1 m/s of climb at hover speed: -2.4 %, 1 m/s of descent: +2.2 %); in-plane speed raises it
-// (translational lift: +8.9 % at w = 1, 7.7 m/s); 3 v_h of climb leaves 0.118, 0.5 v_h of descent gives 1.079.
+// (translational lift: +8.9 % at w = 1, 7.7 m/s); 3 v_h of climb leaves 0.118, 0.5 v_h of
+// descent gives 1.079.
 // Validity and clamps: momentum theory holds for climb and for descent faster than 2 v_h, not in
 // the vortex-ring state between [L ch. 2]; u is clamped to [-0.5, 3] (the continuation of the
 // climb branch is used down to -0.5 v_h, 3.9 m/s of descent at hover speed: a linearisation
