@@ -290,8 +290,9 @@ HeldResult Hold(Bench& b, const Case& c, int ablate = -1, Torque which = Torque:
   }
 
   // The rotors at those speeds, each ESC in the steady state that holds it with dw/dt = 0.
-  const plugin::RotorRunState& run = b.p->rotor_run(m, d);
-  plugin::PropulsionState* ps = b.p->propulsion(m, d);
+  const plugin::RotorRunState run = b.p->rotor_run(m, d);
+  plugin::PropulsionState state = b.p->propulsion_state(m, d);
+  plugin::PropulsionState* ps = &state;
   for (int i = 0; i < 6; ++i) {
     const plugin::RotorParams& rp = v.rotors[i];
     b.p->rotors().hold_speed(d, i, w_rad_s[i], run, ps);
@@ -302,6 +303,7 @@ HeldResult Hold(Bench& b, const Case& c, int ablate = -1, Torque which = Torque:
     const double w_ref = plugin::dshot_command(w_rad_s[i] / rp.omega_max_rad_s) * rp.omega_max_rad_s;
     ps->esc_integral_A[i] += plugin::esc_gains(rp, run.motor_tau_scale[i]).kp_A_s_per_rad * (w_rad_s[i] - w_ref);
   }
+  b.p->set_propulsion_state(m, d, state);
   mj_forward(m, d);
 
   for (int i = 0; i < 6; ++i) {

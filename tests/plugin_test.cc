@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <optional>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -62,6 +63,8 @@ struct Sim {
   ModelPtr m;
   DataPtr d;
   plugin::VehiclePlugin* p = nullptr;
+  // The reference a user writes into the mocap body and the feedforward (StartHovering does).
+  std::optional<control::ReferenceSample> ref;
   const plugin::VehicleModel& v() const { return p->vehicle(); }
 };
 
@@ -123,8 +126,10 @@ std::unique_ptr<Sim> MakeSimWithExtraConfig(const std::string& extra, ConfigOver
 
 // Rotor speeds, each rotor's ESC in the steady state that holds it (integrator, delay lines).
 void SetRotorSpeeds(Sim& s, const Rotors& w) {
-  const plugin::RotorRunState& run = s.p->rotor_run(s.m.get(), s.d.get());
-  for (int i = 0; i < 6; ++i) s.p->rotors().hold_speed(s.d.get(), i, w[i], run, s.p->propulsion(s.m.get(), s.d.get()));
+  const plugin::RotorRunState run = s.p->rotor_run(s.m.get(), s.d.get());
+  plugin::PropulsionState ps = s.p->propulsion_state(s.m.get(), s.d.get());
+  for (int i = 0; i < 6; ++i) s.p->rotors().hold_speed(s.d.get(), i, w[i], run, &ps);
+  s.p->set_propulsion_state(s.m.get(), s.d.get(), ps);
 }
 // Commands that hold each rotor at its speed (u = w / w_max).
 void SetHoldingCommands(Sim& s, const Rotors& w) {
@@ -538,7 +543,7 @@ TEST(PluginRotor, CurrentLimitHoldsOnAFullStepFromRest) {
   double peak = 0.0, limited_s = 0.0;
   for (int n = 0; n < 2000; ++n) {
     mj_step(s->m.get(), s->d.get());
-    const plugin::PropulsionState& ps = *s->p->propulsion(s->m.get(), s->d.get());
+    const plugin::PropulsionNow& ps = s->p->propulsion_now();
     for (int i = 0; i < 6; ++i) peak = std::fmax(peak, std::fabs(ps.current_A[i]));
     limited_s += ps.current_limited[0] * dt;
   }
@@ -574,7 +579,7 @@ TEST(PluginRotor, SpinDownWithoutBrakingIsDragAlone) {
     EXPECT_NEAR(w[n], expected, 0.002 * expected);
     EXPECT_LT(wb[n], 0.8 * w[n]);  // braking matters
   }
-  const plugin::PropulsionState& ps = *coast->p->propulsion(coast->m.get(), coast->d.get());
+  const plugin::PropulsionNow& ps = coast->p->propulsion_now();
   for (int i = 0; i < 6; ++i) EXPECT_EQ(ps.current_A[i], 0.0);
   ExpectNoWarnings(coast->d.get());
 }
@@ -599,9 +604,9 @@ TEST(PluginBattery, VoltageSagsByTheInternalResistanceAtHoverLoad) {
   SetHoldingCommands(*s, {w, w, w, w, w, w});
   for (int n = 0; n < 200; ++n) mj_step(s->m.get(), s->d.get());  // let the ESCs settle on the quantised command
   mj_forward(s->m.get(), s->d.get());
-  const plugin::PropulsionState& ps = *s->p->propulsion(s->m.get(), s->d.get());
+  const plugin::PropulsionNow& ps = s->p->propulsion_now();
   const control::BatteryConstants& b = s->p->rotors().config().battery;
-  const double v_oc = control::battery_open_circuit_V(b, ps.battery_soc);
+  const double v_oc = control::battery_open_circuit_V(b, s->p->propulsion_state(s->m.get(), s->d.get()).battery_soc);
   std::cout << "[ measured ] hover: battery " << ps.battery_V << " V (open circuit " << v_oc << " V), "
             << ps.battery_current_A << " A, " << ps.battery_power_W << " W, sag " << v_oc - ps.battery_V << " V\n";
   // 1e-6 V: the plugin solves v = v_oc - R_b P / v by three fixed-point passes (each shrinks the
@@ -625,8 +630,8 @@ TEST(PluginBattery, EnergyDrawnIsEnergyDissipatedAndStored) {
   const Rotors ws = {1580.0, 1580.0, 1580.0, 1580.0, 1580.0, 1580.0};
   const plugin::RotorParams& p = s->v().rotors[0];
   const double dt = s->m->opt.timestep;
-  const plugin::PropulsionState& ps = *s->p->propulsion(s->m.get(), s->d.get());
-  const double e0 = ps.battery_energy_J;
+  const plugin::PropulsionNow& ps = s->p->propulsion_now();
+  const double e0 = s->p->propulsion_state(s->m.get(), s->d.get()).battery_energy_J;
   double kinetic0 = 0.0, dissipated = 0.0, spin_work = 0.0, euler = 0.0;
   for (int i = 0; i < 6; ++i) kinetic0 += 0.5 * p.inertia_kgm2 * ws[i] * ws[i];
   for (int n = 0; n < 600; ++n) {
@@ -644,7 +649,7 @@ TEST(PluginBattery, EnergyDrawnIsEnergyDissipatedAndStored) {
   }
   double kinetic1 = 0.0;
   for (int i = 0; i < 6; ++i) kinetic1 += 0.5 * p.inertia_kgm2 * std::pow(s->d->act[s->v().rotor_ids[i].act_adr], 2);
-  const double drawn = ps.battery_energy_J - e0;
+  const double drawn = s->p->propulsion_state(s->m.get(), s->d.get()).battery_energy_J - e0;
   std::cout << "[ measured ] 0.6 s of steps: battery " << drawn << " J, dissipated " << dissipated
             << " J, spin-up work " << spin_work << " J; kinetic energy change " << kinetic1 - kinetic0
             << " J (Euler's excess " << euler << " J)\n";
@@ -744,7 +749,7 @@ TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
     const std::vector<double> off(off_sim->d->qfrc_passive, off_sim->d->qfrc_passive + s->m->nv);
     mj_forward(s->m.get(), s->d.get());
     // The spin-up rate the plugin uses is the one MuJoCo integrates (act_dot), exactly.
-    const plugin::PropulsionState& ps = *s->p->propulsion(s->m.get(), s->d.get());
+    const plugin::PropulsionNow& ps = s->p->propulsion_now();
     for (int i = 0; i < 6; ++i) EXPECT_EQ(s->d->act_dot[s->v().rotor_ids[i].act_adr], ps.omega_dot_rad_s2[i]);
     const std::vector<double> expected = ExpectedReactionForce(*s, w);
     Eigen::VectorXd got(s->m->nv), exp(s->m->nv);
@@ -775,6 +780,7 @@ std::shared_ptr<const control::Controller> MakeController(const Sim& s) {
 // Starts hovering at (0, 0, z) with rotors at the hover speed of the model's C_L.
 void StartHovering(Sim& s, double z, const std::array<double, 4>& tilt = {0, 0, 0, 0}) {
   mj_resetData(s.m.get(), s.d.get());
+  if (s.ref) s.p->write_reference(s.m.get(), s.d.get(), *s.ref);
   SetFuselagePose(s, Vec3(0, 0, z), Eigen::Quaterniond::Identity());
   SetTilts(s, tilt);
   Rotors w;
@@ -806,9 +812,9 @@ TEST(PluginThreads, TwoModelsInTwoThreadsMatchSequentialRuns) {
   ra.setpoint_W = Vec3(0, 0, 1.0);
   rb.setpoint_W = Vec3(0.3, -0.2, 1.2);
   a->p->set_controller(MakeController(*a));
-  a->p->set_reference(ra);
+  a->ref = control::evaluate_reference(ra, 0.0);
   b->p->set_controller(MakeController(*b));
-  b->p->set_reference(rb);
+  b->ref = control::evaluate_reference(rb, 0.0);
   const std::array<double, 4> tilt_b = {3 * kDeg, -2 * kDeg, 0, 4 * kDeg};
 
   StartHovering(*a, 1.0);
@@ -874,7 +880,7 @@ TEST(PluginDeterminism, CopiedDataContinuesBitIdentically) {
   control::ReferenceSpec ref;
   ref.setpoint_W = Vec3(0, 0, 1.0);
   s->p->set_controller(MakeController(*s));
-  s->p->set_reference(ref);
+  s->ref = control::evaluate_reference(ref, 0.0);
   StartHovering(*s, 1.0);
   ExpectCopyContinuesBitIdentically(*s);
   EXPECT_NEAR(s->d->qpos[s->v().root_qpos + 2], 1.0, 0.1);  // it hovers near 1 m
@@ -946,10 +952,10 @@ TEST(PluginAero, SlipstreamFactorOnTheBottomRotorsIsTheModels) {
       const double f = control::interference_factor(std::min(overlap, 1.0)).thrust;
       const double want = s->v().rotors[i].C_L * w * w * f;
       EXPECT_NEAR(s->d->actuator_force[s->v().rotor_ids[i].actuator], want, 1e-12 * want) << "rotor " << i + 1;
-      EXPECT_EQ(s->p->aero(s->m.get(), s->d.get()).interference[i], f);
+      EXPECT_EQ(s->p->aero_now().interference[i], f);
       worst = std::min(worst, f);
     }
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(s->p->aero(s->m.get(), s->d.get()).interference[i], 1.0);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(s->p->aero_now().interference[i], 1.0);
     factor_at[k++] = worst;
   }
   std::cout << "[ measured ] worst bottom-rotor factor at 0 / 5 / 17 deg of top pitch: " << factor_at[0] << " / "
@@ -974,7 +980,7 @@ TEST(PluginAero, RotorDragOpposesTheMotionWithTheModelsSize) {
   const Vec3 got = ToVec3(s->d->qfrc_passive + s->v().root_dof) - ToVec3(off->d->qfrc_passive + off->v().root_dof);
   const Vec3 want(-6 * control::h_force_coefficient() * w * 2.0, 0.0, 0.0);
   EXPECT_NEAR((got - want).norm(), 0.0, 1e-12 * want.norm()) << got.transpose();
-  const plugin::AeroState& a = s->p->aero(s->m.get(), s->d.get());
+  const plugin::AeroNow& a = s->p->aero_now();
   EXPECT_NEAR(a.force_W[0], want.x(), 1e-12 * want.norm());
 }
 
@@ -993,11 +999,11 @@ TEST(PluginAero, TurbulentFlightCopiesBitForBit) {
   control::ReferenceSpec ref;
   ref.setpoint_W = Vec3(0, 0, 1.0);
   s->p->set_controller(MakeController(*s));
-  s->p->set_reference(ref);
+  s->ref = control::evaluate_reference(ref, 0.0);
   StartHovering(*s, 1.0);
   s->p->restart_wind(s->m.get(), s->d.get());
   ExpectCopyContinuesBitIdentically(*s);
-  const plugin::AeroState& a = s->p->aero(s->m.get(), s->d.get());
+  const plugin::AeroNow& a = s->p->aero_now();
   EXPECT_GT(Vec3(a.wind_W[0], a.wind_W[1], a.wind_W[2]).norm(), 0.1);  // not vacuous: it blows
   ExpectNoWarnings(s->d.get());
 }
@@ -1014,11 +1020,12 @@ double AngularMomentumDrift(double dt, bool gyroscopic) {
   EXPECT_NE(s, nullptr);
   if (!s) return -1;
   mj_resetData(s->m.get(), s->d.get());
-  plugin::RotorRunState& run = s->p->rotor_run(s->m.get(), s->d.get());
+  plugin::RotorRunState run = s->p->rotor_run(s->m.get(), s->d.get());
   for (int i = 0; i < 6; ++i) {
     run.fault_time_s[i] = 0.0;
     run.fault_kind[i] = static_cast<double>(plugin::RotorFaultKind::kPropLoss);
   }
+  s->p->set_rotor_run(s->m.get(), s->d.get(), run);
   SetFuselagePose(*s, Vec3(0, 0, 5.0), Eigen::Quaterniond::Identity());
   const Rotors w = {1500, 1500, 1500, 1500, 1500, 1500};
   SetRotorSpeeds(*s, w);
@@ -1152,7 +1159,7 @@ void CheckExtraForwardCallsChangeNothing(bool gyroscopic) {
   control::ReferenceSpec ref;
   ref.setpoint_W = Vec3(0.2, 0.1, 1.1);
   s->p->set_controller(MakeController(*s));
-  s->p->set_reference(ref);
+  s->ref = control::evaluate_reference(ref, 0.0);
   StartHovering(*s, 1.0);
   for (int n = 0; n < 300; ++n) mj_step(s->m.get(), s->d.get());
 

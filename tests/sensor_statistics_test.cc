@@ -61,7 +61,7 @@ struct Rig {
     control::ReferenceSpec ref;
     ref.path = control::PathType::kSetpoint;
     ref.setpoint_W = control::Vec3(0, 0, 1.5);
-    p->set_reference(ref);
+    p->write_reference(m, d, control::evaluate_reference(ref, 0.0));
     control::EstimatorSettings es = plugin::estimator_settings_for(cfg, control::EstimatorSettings{});
     es.gravity_m_s2 = params.gravity_m_s2;
     std::string why;

@@ -71,7 +71,7 @@ struct Flight {
     p->set_controller(with_controller
                           ? std::make_shared<const control::Controller>(params, control::ControllerSettings{})
                           : nullptr);
-    p->set_reference(ref);
+    p->write_reference(m, d, control::evaluate_reference(ref, 0.0));
     control::EstimatorSettings es = plugin::estimator_settings_for(cfg, control::EstimatorSettings{});
     es.gravity_m_s2 = params.gravity_m_s2;
     if (!p->set_sensors(m, cfg, es, &why)) throw std::runtime_error(why);

@@ -22,7 +22,8 @@ struct Accumulator {
   double pos_sq = 0, pos_max = 0, att_max = 0;
 
   // After a physics step: the thrusts it applied and the propulsion state it advanced.
-  void step(double t_after, const double* thrust, int n, double f_max, const plugin::PropulsionState& ps) {
+  void step(double t_after, const double* thrust, int n, double f_max, const plugin::PropulsionState& ps,
+            const plugin::PropulsionNow& now) {
     const double P = control::electrical_power_W(pm, thrust, n);
     e_model_total += P * dt;
     e_bat_last = ps.battery_energy_J;
@@ -35,9 +36,9 @@ struct Accumulator {
       e_bat_win_start = e_before;
     }
     e_model_win += P * dt;
-    loss_win += pm.battery.resistance_ohm * ps.battery_current_A * ps.battery_current_A * dt;
-    v_min = std::min(v_min, ps.battery_V);
-    for (int i = 0; i < n; ++i) i_peak = std::max(i_peak, std::fabs(ps.current_A[i]));
+    loss_win += pm.battery.resistance_ohm * now.battery_current_A * now.battery_current_A * dt;
+    v_min = std::min(v_min, now.battery_V);
+    for (int i = 0; i < n; ++i) i_peak = std::max(i_peak, std::fabs(now.current_A[i]));
     t_win += dt;
     ++steps_win;
     double sum = 0.0;
@@ -119,15 +120,14 @@ bool fly(const runner::Scenario& sc, const VehicleSpec& v, const control::PowerM
     if (!sim) return false;
     const control::VehicleParams& p = sim->controller().params();
     Accumulator acc{sc.settle_time_s, p.mass_kg * p.gravity_m_s2, sc.timestep_s, pm};
-    const plugin::PropulsionState& ps = sim->plugin().propulsion(sim->model(), static_cast<const mjData*>(sim->data()));
-    acc.e_bat_prev = ps.battery_energy_J;
+    acc.e_bat_prev = sim->propulsion().battery_energy_J;
     const auto& ids = sim->plugin().vehicle().rotor_ids;
     const long n = sim->total_steps();
     for (long k = 0; k < n; ++k) {
       if (!sim->step()) break;
       double f[6];
       for (int i = 0; i < 6; ++i) f[i] = sim->data()->actuator_force[ids[i].actuator];
-      acc.step(sim->time(), f, 6, p.thrust_max_N(), ps);
+      acc.step(sim->time(), f, 6, p.thrust_max_N(), sim->propulsion(), sim->propulsion_now());
       if ((k + 1) % trace_every == 0) {
         const runner::Sample s = sim->sample();
         acc.sample(s.t_s, s.p_W, s.ref_p_W, control::rotation_from_euler_zyx(s.euler_rad.x(), s.euler_rad.y(), s.euler_rad.z()),
@@ -161,7 +161,8 @@ bool fly(const runner::Scenario& sc, const VehicleSpec& v, const control::PowerM
   for (long k = 0; k < n; ++k) {
     if (!sim->step()) break;
     const std::array<double, 6> f = sim->applied_thrust_N();
-    acc.step(sim->time(), f.data(), sim->plugin().rotor_count(), p.thrust_max_N(), sim->propulsion());
+    acc.step(sim->time(), f.data(), sim->plugin().rotor_count(), p.thrust_max_N(), sim->propulsion(),
+             sim->plugin().propulsion_now());
     if ((k + 1) % trace_every == 0) {
       const control::Measurement m = sim->measure();
       acc.sample(sim->time(), m.p_W, control::evaluate_reference(sc.reference, sim->time()).p_W, m.R_WB,

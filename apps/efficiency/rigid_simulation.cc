@@ -55,8 +55,10 @@ void RigidSimulation::set_initial_state() {
     const control::GeneralAllocationResult r = controller_->allocator().allocate(w);
     // Each rotor in its steady state at that speed (ESC integrator and delay lines too), as
     // runner::Simulation starts the dual-frame vehicle: no start transient of the ESC loops.
+    plugin::PropulsionState ps = v.propulsion_state(m_, d_);
     for (int i = 0; i < v.rotor_count(); ++i)
-      v.rotors().hold_speed(d_, i, std::sqrt(r.thrust_N[i] / v.rotor(i).C_L), v.rotor_run(m_, d_), v.propulsion(m_, d_));
+      v.rotors().hold_speed(d_, i, std::sqrt(r.thrust_N[i] / v.rotor(i).C_L), v.rotor_run(m_, d_), &ps);
+    v.set_propulsion_state(m_, d_, ps);
   }
   mj_forward(m_, d_);
 }

@@ -38,7 +38,7 @@ class RigidSimulation {
   std::array<double, 6> applied_thrust_N() const;
   // The propulsion state after the last step: motor currents and voltages, the battery's
   // voltage, current, terminal power v_bat i_bat and its integral (rotor_set.h).
-  const plugin::PropulsionState& propulsion() const { return plugin_->propulsion(m_, static_cast<const mjData*>(d_)); }
+  plugin::PropulsionState propulsion() const { return plugin_->propulsion_state(m_, d_); }
   // The truth at the current state (runs mj_forward; harmless, the controller is time-scheduled).
   control::Measurement measure();
 

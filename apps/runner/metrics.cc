@@ -101,15 +101,16 @@ void MetricsAccumulator::start_propulsion(const plugin::PropulsionState& ps, dou
   }
 }
 
-void MetricsAccumulator::add_propulsion(const plugin::PropulsionState& ps, double t_s, double dt_s) {
+void MetricsAccumulator::add_propulsion(const plugin::PropulsionState& ps, const plugin::PropulsionNow& now, double t_s,
+                                        double dt_s) {
   bool limited = false;
   for (int i = 0; i < 6; ++i) {
     // Magnitude: with active braking the current reverses, and the ESC's limit holds both ways.
-    peak_current_A_ = std::max(peak_current_A_, std::fabs(ps.current_A[i]));
-    limited = limited || ps.current_limited[i] != 0.0;
+    peak_current_A_ = std::max(peak_current_A_, std::fabs(now.current_A[i]));
+    limited = limited || now.current_limited[i] != 0.0;
   }
   if (limited) current_limit_time_ += dt_s;
-  min_battery_V_ = std::min(min_battery_V_, ps.battery_V);
+  min_battery_V_ = std::min(min_battery_V_, now.battery_V);
   battery_soc_ = ps.battery_soc;
   battery_energy_J_ = ps.battery_energy_J;
   end_t_ = t_s;

@@ -29,7 +29,7 @@ class MetricsAccumulator {
   // current limit and the battery, at every step rather than at the trace rate, so that a
   // one-step current spike or sag is not missed.
   void start_propulsion(const plugin::PropulsionState& ps, double t_s);
-  void add_propulsion(const plugin::PropulsionState& ps, double t_s, double dt_s);
+  void add_propulsion(const plugin::PropulsionState& ps, const plugin::PropulsionNow& now, double t_s, double dt_s);
 
   // name -> value; documented in scenarios/README.md.
   std::map<std::string, double> finish(double wall_time_s, double sim_time_s) const;

@@ -122,8 +122,9 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
     const double tilt[4] = {d->qpos[v.top.roll_qpos], d->qpos[v.top.pitch_qpos], d->qpos[v.bottom.roll_qpos],
                             d->qpos[v.bottom.pitch_qpos]};
     metrics.add_hinges(tilt, sc.timestep_s);
-    const plugin::PropulsionState& ps = sim->propulsion();
-    metrics.add_propulsion(ps, d->time, sc.timestep_s);
+    const plugin::PropulsionState ps = sim->propulsion();
+    const plugin::PropulsionNow& now = sim->propulsion_now();
+    metrics.add_propulsion(ps, now, d->time, sc.timestep_s);
     monitor.add_step(sim->model(), d);
     for (size_t f = 0; f < sc.faults.size(); ++f)
       if (!fault_reported[f] && d->time >= sc.faults[f].t_start_s) {
@@ -141,7 +142,7 @@ bool run_scenario(const Scenario& sc, VehicleVariant variant, const std::string&
       battery_end_t = d->time;
       char detail[128];
       std::snprintf(detail, sizeof detail, "state of charge %.4f <= end_soc %.4f, battery %.3f V", ps.battery_soc,
-                    sc.battery.end_soc, ps.battery_V);
+                    sc.battery.end_soc, now.battery_V);
       monitor.add_event(d->time, "battery_depleted", detail);
     }
     if (sinks.observer) sinks.observer(*sim);

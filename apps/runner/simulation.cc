@@ -18,47 +18,6 @@ using control::Mat3;
 using control::Vec3;
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
-// mj_step without its mj_forward, for a state that mj_forward has just been run on (issue 17):
-// mj_step is checkPos, checkVel, mj_forward, checkAcc, the integrator (MuJoCo's
-// engine_forward.c), and a second mj_forward of an unchanged state computes the same values
-// (the plugin's controller ran in the first and is not due again; its other parts are functions
-// of the state), so this leaves exactly what mj_step leaves. A state that the checks reset
-// gets its forward again, as in mj_step.
-bool can_integrate_only(const mjModel* m) {
-  if (mjENABLED(mjENBL_FWDINV)) return false;  // mj_step compares forward and inverse: keep it
-  switch (m->opt.integrator) {
-    case mjINT_EULER:
-    case mjINT_RK4:
-    case mjINT_IMPLICIT:
-    case mjINT_IMPLICITFAST:
-      return true;
-    default:
-      return false;
-  }
-}
-
-void integrate_forwarded(const mjModel* m, mjData* d) {
-  const int bad = d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number;
-  mj_checkPos(m, d);
-  mj_checkVel(m, d);
-  if (d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number != bad) mj_forward(m, d);
-  mj_checkAcc(m, d);
-  switch (m->opt.integrator) {
-    case mjINT_EULER: mj_Euler(m, d); break;
-    case mjINT_RK4: mj_RungeKutta(m, d, 4); break;
-    default: mj_implicit(m, d); break;  // mjINT_IMPLICIT, mjINT_IMPLICITFAST (can_integrate_only)
-  }
-}
-
-std::string guarded_integrate_forwarded(const mjModel* m, mjData* d) {
-  try {
-    integrate_forwarded(m, d);
-  } catch (const MujocoError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVariant variant, std::string* error,
@@ -96,7 +55,6 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   s->plugin_ = plugin::VehiclePlugin::of(s->m_, s->d_);
   s->controller_ = std::make_shared<control::Controller>(nominal, sc.controller);
   s->plugin_->set_controller(s->controller_);
-  s->plugin_->set_reference(sc.reference);
   control::EstimatorSettings est = plugin::estimator_settings_for(sc.sensors, sc.estimator);
   est.gravity_m_s2 = nominal.gravity_m_s2;
   if (!s->plugin_->set_sensors(s->m_, sc.sensors, est, &why)) {
@@ -126,7 +84,7 @@ long Simulation::total_steps() const { return std::lround(sc_.duration_s / sc_.t
 
 void Simulation::set_initial_state() {
   // Per-run settings in plugin_state: the variant's rotor imperfections and the faults.
-  plugin::RotorRunState& run = plugin_->rotor_run(m_, d_);
+  plugin::RotorRunState run = plugin_->rotor_run(m_, d_);
   if (variant_ != VehicleVariant::kNominal) plugin::apply_rotor_imperfections(sc_.imperfections, &run);
   for (const RotorFault& f : sc_.faults) {
     run.fault_time_s[f.rotor - 1] = f.t_start_s;
@@ -135,16 +93,24 @@ void Simulation::set_initial_state() {
     // cannot leak into them.
     if (f.kind == plugin::RotorFaultKind::kThrust) run.fault_thrust_scale[f.rotor - 1] = f.thrust_scale;
   }
+  plugin_->set_rotor_run(m_, d_, run);
   place_vehicle(m_, d_, root(), sc_);
   plugin_->restart_wind(m_, d_);  // the turbulence from the scenario's seed
   if (!sc_.start_on_ground && sc_.start_rotors_at_hover) {
     const control::VehicleParams& pn = controller_->params();
     const double w_hover = std::sqrt(pn.mass_kg * pn.gravity_m_s2 / 6.0 / pn.C_L);
-    plugin_->rotors().start_at_speed(d_, w_hover, run, plugin_->propulsion(m_, d_));
+    plugin::PropulsionState ps = plugin_->propulsion_state(m_, d_);
+    plugin_->rotors().start_at_speed(d_, w_hover, run, &ps);
+    plugin_->set_propulsion_state(m_, d_, ps);
   }
   // The plugin's reset set the pack to its config's state of charge; the scenario's <battery>
   // may start it lower (before mj_forward, so that the first solve sees this voltage).
-  if (sc_.battery.initial_soc) plugin_->propulsion(m_, d_)->battery_soc = *sc_.battery.initial_soc;
+  if (sc_.battery.initial_soc) {
+    plugin::PropulsionState ps = plugin_->propulsion_state(m_, d_);
+    ps.battery_soc = *sc_.battery.initial_soc;
+    plugin_->set_propulsion_state(m_, d_, ps);
+  }
+  write_reference();
   mj_forward(m_, d_);
 }
 
@@ -156,14 +122,10 @@ FreeRoot Simulation::root() const {
 bool Simulation::step() {
   if (divergence_) return false;
   const int body = plugin_->vehicle().fuselage_body;
-  double xfrc[6];
-  std::copy(d_->xfrc_applied + 6 * body, d_->xfrc_applied + 6 * body + 6, xfrc);
   apply_pushes(d_, body, sc_.pushes);
-  // sample()'s mj_forward is this step's own unless a push started or ended in between.
-  const bool forwarded = forwarded_ && std::memcmp(xfrc, d_->xfrc_applied + 6 * body, sizeof xfrc) == 0;
-  forwarded_ = false;
+  write_reference();
   const double t0 = d_->time;
-  std::string cause = forwarded ? guarded_integrate_forwarded(m_, d_) : guarded_step(m_, d_);
+  std::string cause = guarded_step(m_, d_);
   if (cause.empty()) cause = divergence_cause(m_, d_, root());
   if (cause.empty()) return true;
   // MuJoCo answers a bad state by resetting mjData (time 0) and stepping on: report the time
@@ -172,10 +134,14 @@ bool Simulation::step() {
   return false;
 }
 
+void Simulation::write_reference() {
+  plugin_->write_reference(m_, d_, control::evaluate_reference(sc_.reference, d_->time));
+}
+
 Sample Simulation::sample() {
+  write_reference();
   const std::string error = guarded_forward(m_, d_);
   if (!error.empty() && !divergence_) divergence_ = Divergence{d_->time, error};
-  forwarded_ = error.empty() && can_integrate_only(m_);
   const plugin::VehicleModel& v = plugin_->vehicle();
   const control::Measurement truth = plugin::vehicle_truth(m_, d_, v);
   const control::ControllerState cs = plugin_->controller_state(m_, d_);
@@ -201,7 +167,7 @@ Sample Simulation::sample() {
     s.u[i] = cs.u[i];
     s.thrust_sum_N += s.thrust_N[i];
   }
-  const plugin::PropulsionState& ps = plugin_->propulsion(m_, static_cast<const mjData*>(d_));
+  const plugin::PropulsionNow& ps = plugin_->propulsion_now();
   for (int i = 0; i < 6; ++i) {
     s.drag_torque_Nm[i] = ps.drag_torque_Nm[i];
     s.motor_torque_Nm[i] = ps.motor_torque_Nm[i];
@@ -209,11 +175,11 @@ Sample Simulation::sample() {
   }
   s.battery_V = ps.battery_V;
   s.battery_current_A = ps.battery_current_A;
-  const plugin::AeroState& air = plugin_->aero(m_, d_);
+  const plugin::AeroNow& air = plugin_->aero_now();
   for (int i = 0; i < 6; ++i) s.interference[i] = air.interference[i];
   s.wind_W = control::Vec3(air.wind_W[0], air.wind_W[1], air.wind_W[2]);
   s.aero_force_W = control::Vec3(air.force_W[0], air.force_W[1], air.force_W[2]);
-  s.battery_soc = ps.battery_soc;
+  s.battery_soc = plugin_->propulsion_state(m_, d_).battery_soc;
   const control::Measurement est = plugin_->estimate(m_, d_);
   s.est_p_W = est.p_W;
   s.est_v_W = est.v_W;

@@ -63,17 +63,16 @@ class Simulation {
 
   const mjModel* model() const { return m_; }
   // Write access may change the state: the next step() then runs its own mj_forward.
-  mjData* data() {
-    forwarded_ = false;
-    return d_;
-  }
+  mjData* data() { return d_; }
   const mjData* data() const { return d_; }
   const Scenario& scenario() const { return sc_; }
   VehicleVariant variant() const { return variant_; }
   const plugin::VehiclePlugin& plugin() const { return *plugin_; }
   const control::Controller& controller() const { return *controller_; }
-  // The rotors' ESCs, motors and the battery as of the last step (or mj_forward).
-  const plugin::PropulsionState& propulsion() const { return plugin_->propulsion(m_, static_cast<const mjData*>(d_)); }
+  // The rotors' ESCs, motors and the battery: their state, and their values at the last
+  // evaluation (mj_step or mj_forward).
+  plugin::PropulsionState propulsion() const { return plugin_->propulsion_state(m_, d_); }
+  const plugin::PropulsionNow& propulsion_now() const { return plugin_->propulsion_now(); }
   double time() const { return d_->time; }
   long total_steps() const;
 
@@ -81,16 +80,17 @@ class Simulation {
   bool step();
   const std::optional<Divergence>& divergence() const { return divergence_; }
 
-  // The state at the current time, with derived quantities refreshed (runs mj_forward, which
-  // the controller's time scheduling makes harmless: the step that follows computes the same).
-  // That mj_forward is the step's own: the step() right after, at the same state (no write
-  // access and no change of the pushes in between), integrates without repeating it.
+  // The state at the current time, with derived quantities refreshed (runs mj_forward, a pure
+  // function of the state: the mj_step that follows computes the same).
   Sample sample();
 
  private:
   Simulation() = default;
   void set_initial_state();
   FreeRoot root() const;
+  // The scenario's reference at the current time into the mocap body and the feedforward, as a
+  // user flying a trajectory does before each step.
+  void write_reference();
 
   Scenario sc_;
   VehicleVariant variant_ = VehicleVariant::kNominal;
@@ -99,7 +99,6 @@ class Simulation {
   plugin::VehiclePlugin* plugin_ = nullptr;  // owned by d_ (its plugin_data)
   std::shared_ptr<const control::Controller> controller_;
   std::optional<Divergence> divergence_;
-  bool forwarded_ = false;  // sample() ran mj_forward on the current state (step() reuses it)
 };
 
 }  // namespace dualhex::runner

@@ -94,23 +94,14 @@ struct Glue {
   static void reset(const mjModel*, mjtNum* state, void* data, int) {
     if (const P* p = static_cast<const P*>(data)) p->reset_state(state);
   }
-  // The rotors' part is the same for every vehicle (rotor_set.h); P supplies its controller
-  // (run_controller), the commands the rotors follow, and the per-run rotor settings.
+  // Each stage is P's (vehicle_plugin.h and rigid_multirotor.h say what runs where): compute
+  // writes derived values only, advance changes the state.
   static void compute(const mjModel* m, mjData* d, int instance, int capability) {
     const P* p = object<P>(d, instance);
     if (capability == mjPLUGIN_PASSIVE) {
-      // The controller first: the spin-up reaction needs this instant's command.
-      p->run_controller(m, d);
-      double u[kMaxRotors];
-      p->commands(m, d, u);
-      PropulsionState* ps = p->propulsion(m, d);
-      BodyWrenches wrenches;  // summed per body, one mj_applyFT each (body_wrenches.h)
-      p->apply_air(m, d, ps, &wrenches);  // the wind and the air's factors on the thrusts, before they are solved
-      p->rotors().solve(d, u, p->rotor_run(m, d), ps);
-      p->rotors().apply_reactions(m, d, p->rotor_run(m, d), *ps, &wrenches);
-      wrenches.apply(m, d);
+      p->compute_passive(m, d);
     } else if (capability == mjPLUGIN_ACTUATOR) {
-      p->rotors().thrust(d, p->rotor_run(m, d), *p->propulsion(m, d));
+      p->compute_actuator(m, d);
     } else if constexpr (P::kHasSensors) {
       if (capability == mjPLUGIN_SENSOR) p->compute_sensors(m, d);
     }
@@ -119,15 +110,8 @@ struct Glue {
     if constexpr (P::kHasSensors) return P::sensor_size(m, sensor_id);
     return 0;
   }
-  static void act_dot(const mjModel* m, mjData* d, int instance) {
-    const P* p = object<P>(d, instance);
-    p->rotors().act_dot(d, *p->propulsion(m, d));
-  }
-  static void advance(const mjModel* m, mjData* d, int instance) {
-    const P* p = object<P>(d, instance);
-    p->advance_air(m, d);
-    p->rotors().advance(m, d, p->rotor_run(m, d), p->propulsion(m, d));
-  }
+  static void act_dot(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->compute_act_dot(m, d); }
+  static void advance(const mjModel* m, mjData* d, int instance) { object<P>(d, instance)->advance(m, d); }
   static void visualize(const mjModel* m, mjData* d, const mjvOption* opt, mjvScene* scn, int instance) {
     add_thrust_arrows(m, d, object<P>(d, instance)->rotors(), opt, scn);
   }

@@ -43,8 +43,6 @@ std::unique_ptr<RigidMultirotor> RigidMultirotor::create(const mjModel* m, mjDat
   for (int i = 0; i < p->rotors_.count(); ++i)
     if (p->rotors_.ids(i).body != p->body_)
       return fail("actuator 'rotor" + std::to_string(i + 1) + "': its site must be on body 'airframe'");
-  const int ref = mj_name2id(m, mjOBJ_BODY, "reference");
-  p->mocap_reference_ = ref >= 0 ? m->body_mocapid[ref] : -1;
 
   // Controller parameters from the compiled model. B is the body frame; the inertial frame
   // sits at body_ipos with orientation body_iquat.
@@ -91,9 +89,28 @@ void RigidMultirotor::reset_state(mjtNum* s) const {
   std::memcpy(s + kPropulsionOffset, &ps, sizeof(ps));
   const control::RigidControllerState c;
   std::memcpy(s + kControllerOffset, &c, sizeof(c));
+  tick_valid_ = false;
+  clock_ = StepClock{};
+}
+
+RotorRunState RigidMultirotor::rotor_run(const mjModel* m, const mjData* d) const {
+  RotorRunState run;
+  std::memcpy(static_cast<void*>(&run), state(m, d), sizeof(run));
+  return run;
+}
+
+PropulsionState RigidMultirotor::propulsion_state(const mjModel* m, const mjData* d) const {
+  PropulsionState ps;
+  std::memcpy(static_cast<void*>(&ps), state(m, d) + kPropulsionOffset, sizeof(ps));
+  return ps;
+}
+
+void RigidMultirotor::set_propulsion_state(const mjModel* m, mjData* d, const PropulsionState& ps) const {
+  std::memcpy(state(m, d) + kPropulsionOffset, &ps, sizeof(ps));
 }
 
 control::RigidControllerState RigidMultirotor::controller_state(const mjModel* m, const mjData* d) const {
+  if (tick_valid_) return tick_;
   control::RigidControllerState s;
   std::memcpy(static_cast<void*>(&s), state(m, d) + kControllerOffset, sizeof(s));
   return s;
@@ -113,18 +130,54 @@ control::Measurement RigidMultirotor::measurement(const mjModel*, const mjData* 
 }
 
 void RigidMultirotor::commands(const mjModel* m, const mjData* d, double* u) const {
-  if (!controller_) return rotors_.commands_from_ctrl(d, u);
-  const mjtNum* s = state(m, d) + kControllerOffset + offsetof(control::RigidControllerState, u) / sizeof(double);
-  for (int i = 0; i < rotors_.count(); ++i) u[i] = s[i];
+  if (!controller_) return rotors_.commands_from_ctrl(m, d, u);
+  const control::RigidControllerState s = controller_state(m, d);
+  for (int i = 0; i < rotors_.count(); ++i) u[i] = s.u[i];
 }
 
-void RigidMultirotor::run_controller(const mjModel* m, mjData* d) const {
+void RigidMultirotor::tick(const mjModel* m, const mjData* d) const {
+  tick_valid_ = false;
+  tick_ = controller_state(m, d);
+  tick_valid_ = true;
   if (!controller_) return;
-  const control::Measurement meas = measurement(m, d);
   const control::ReferenceSample ref = control::evaluate_reference(reference_, d->time);
-  control::RigidControllerState s = controller_state(m, d);
-  if (controller_->step(control::step_time(d->time, m->opt.timestep), meas, ref, s)) std::memcpy(state(m, d) + kControllerOffset, &s, sizeof(s));
-  if (mocap_reference_ >= 0) set_mocap_pose(d, mocap_reference_, ref.p_W, s.ref_euler_rad);
+  controller_->step(control::step_time(d->time, m->opt.timestep), measurement(m, d), ref, tick_);
+}
+
+// The stages, as the dual-frame vehicle's (vehicle_plugin.h), without its air and sensors.
+void RigidMultirotor::compute_passive(const mjModel* m, mjData* d) const {
+  const RotorRunState run = rotor_run(m, d);
+  ps_ = rotors_.primed(d, run, propulsion_state(m, d));
+  if (clock_.begin(m, d)) tick(m, d);
+  double u[kMaxRotors];
+  commands(m, d, u);
+  rotors_.solve(d, u, run, ps_, &now_);
+  BodyWrenches wrenches;
+  rotors_.apply_reactions(m, d, run, now_, &wrenches);
+  wrenches.apply(m, d);
+}
+
+void RigidMultirotor::compute_act_dot(const mjModel* m, mjData* d) const {
+  const bool first = clock_.begin(m, d);
+  const RotorRunState run = rotor_run(m, d);
+  ps_ = rotors_.primed(d, run, propulsion_state(m, d));
+  if (!tick_valid_) tick(m, d);
+  double u[kMaxRotors];
+  commands(m, d, u);
+  rotors_.solve(d, u, run, ps_, &now_);
+  rotors_.act_dot(d, now_);
+  if (first) start_now_ = now_;
+}
+
+void RigidMultirotor::compute_actuator(const mjModel* m, mjData* d) const { rotors_.thrust(d, rotor_run(m, d), now_); }
+
+void RigidMultirotor::advance(const mjModel* m, mjData* d) const {
+  if (tick_valid_) std::memcpy(state(m, d) + kControllerOffset, &tick_, sizeof(tick_));
+  PropulsionState ps = ps_;
+  rotors_.advance(m, d, rotor_run(m, d), start_now_, &ps);
+  std::memcpy(state(m, d) + kPropulsionOffset, &ps, sizeof(ps));
+  tick_valid_ = false;
+  clock_.end_step();
 }
 
 }  // namespace dualhex::plugin

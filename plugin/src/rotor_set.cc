@@ -164,16 +164,35 @@ RotorCondition RotorSet::condition(int i, const RotorRunState& run, double t) co
   return c;
 }
 
+PropulsionNow free_air_propulsion_now() {
+  PropulsionNow now{};
+  for (int i = 0; i < kMaxRotors; ++i) now.aero_thrust_factor[i] = now.aero_torque_factor[i] = 1.0;
+  return now;
+}
+
 void RotorSet::reset(PropulsionState* ps) const {
   *ps = PropulsionState{};
   ps->battery_soc = config_.battery_initial_soc;
-  for (int i = 0; i < kMaxRotors; ++i) ps->aero_thrust_factor[i] = ps->aero_torque_factor[i] = 1.0;
   rng_seed(ps->telemetry_rng, static_cast<std::uint64_t>(config_.telemetry_seed) ^ 0x7e1e3e7ULL);
-  ps->battery_V = control::battery_open_circuit_V(config_.battery, ps->battery_soc);
+}
+
+PropulsionState RotorSet::primed(const mjData* d, const RotorRunState& run, const PropulsionState& ps) const {
+  if (ps.primed != 0.0) return ps;
+  PropulsionState out = ps;
+  // A rotor at rest keeps the reset's zeros (an idle ESC); a spinning one its steady state.
+  for (int i = 0; i < n_; ++i)
+    if (speed(d, i) > 0.0) hold_values(d, i, speed(d, i), run, &out);
+  out.primed = 1.0;
+  return out;
 }
 
 void RotorSet::hold_speed(mjData* d, int i, double w, const RotorRunState& run, PropulsionState* ps) const {
   d->act[ids_[i].act_adr] = w;
+  hold_values(d, i, w, run, ps);
+  ps->primed = 1.0;
+}
+
+void RotorSet::hold_values(const mjData* d, int i, double w, const RotorRunState& run, PropulsionState* ps) const {
   ps->esc_integral_A[i] = esc_integral_steady(params_[i], condition(i, run, d->time), w);
   const double u = dshot_command(w / params_[i].omega_max_rad_s);
   for (int k = 0; k < kMaxDelaySteps; ++k) ps->command_history[k][i] = u;
@@ -185,7 +204,8 @@ void RotorSet::start_at_speed(mjData* d, double w, const RotorRunState& run, Pro
   for (int i = 0; i < n_; ++i) hold_speed(d, i, w, run, ps);
 }
 
-void RotorSet::solve(const mjData* d, const double* u, const RotorRunState& run, PropulsionState* ps) const {
+void RotorSet::solve(const mjData* d, const double* u, const RotorRunState& run, const PropulsionState& state,
+                     PropulsionNow* ps) const {
   RotorCondition cond[kMaxRotors];
   EscGains gain[kMaxRotors];
   double thrust[kMaxRotors];
@@ -194,21 +214,21 @@ void RotorSet::solve(const mjData* d, const double* u, const RotorRunState& run,
     gain[i] = gains(i, run);
     thrust[i] = static_thrust_N(d, i, run) * ps->aero_torque_factor[i];  // what the drag torque scales with
     ps->command[i] = dshot_command(u[i]);
-    const double sent = command_delay_ == 0 ? ps->command[i] : ps->command_history[command_delay_ - 1][i];
+    const double sent = command_delay_ == 0 ? ps->command[i] : state.command_history[command_delay_ - 1][i];
     ps->omega_ref_rad_s[i] = sent * params_[i].omega_max_rad_s;
     ps->speed_error_rad_s[i] = ps->omega_ref_rad_s[i] - speed(d, i);
   }
-  double v_bat = control::battery_open_circuit_V(config_.battery, ps->battery_soc);
+  double v_bat = control::battery_open_circuit_V(config_.battery, state.battery_soc);
   double power = 0.0;
   RotorDrive drive[kMaxRotors];
   for (int pass = 0; pass < kBatteryPasses; ++pass) {
     power = 0.0;
     for (int i = 0; i < n_; ++i) {
       drive[i] = rotor_drive(params_[i], gain[i], cond[i], speed(d, i), ps->omega_ref_rad_s[i],
-                             ps->esc_integral_A[i], v_bat, thrust[i]);
+                             state.esc_integral_A[i], v_bat, thrust[i]);
       power += drive[i].voltage_V * drive[i].current_A;
     }
-    if (pass + 1 < kBatteryPasses) v_bat = control::battery_terminal_V(config_.battery, ps->battery_soc, power);
+    if (pass + 1 < kBatteryPasses) v_bat = control::battery_terminal_V(config_.battery, state.battery_soc, power);
   }
   // The drives are those of v_bat; report the battery at that voltage (its current is the
   // power the ESCs draw at it: the energy balance closes exactly).
@@ -227,7 +247,7 @@ void RotorSet::solve(const mjData* d, const double* u, const RotorRunState& run,
   ps->battery_current_A = v_bat > 0.0 ? power / v_bat : 0.0;
 }
 
-void RotorSet::act_dot(mjData* d, const PropulsionState& ps) const {
+void RotorSet::act_dot(mjData* d, const PropulsionNow& ps) const {
   for (int i = 0; i < n_; ++i) d->act_dot[ids_[i].act_adr] = ps.omega_dot_rad_s2[i];
 }
 
@@ -236,15 +256,15 @@ double RotorSet::static_thrust_N(const mjData* d, int i, const RotorRunState& ru
   return c.stalled ? 0.0 : rotor_thrust(params_[i], speed(d, i), c.thrust_scale);
 }
 
-double RotorSet::thrust_N(const mjData* d, int i, const RotorRunState& run, const PropulsionState& ps) const {
+double RotorSet::thrust_N(const mjData* d, int i, const RotorRunState& run, const PropulsionNow& ps) const {
   return static_thrust_N(d, i, run) * ps.aero_thrust_factor[i];
 }
 
-void RotorSet::thrust(mjData* d, const RotorRunState& run, const PropulsionState& ps) const {
+void RotorSet::thrust(mjData* d, const RotorRunState& run, const PropulsionNow& ps) const {
   for (int i = 0; i < n_; ++i) d->actuator_force[ids_[i].actuator] = thrust_N(d, i, run, ps);
 }
 
-void RotorSet::apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionState& ps,
+void RotorSet::apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionNow& ps,
                                BodyWrenches* wrenches) const {
   if (!config_.gyroscopic) return;
   // Each rotor carries spin momentum h = spin I_r w z (z its axis). Turning it with its body
@@ -273,18 +293,19 @@ void RotorSet::apply_reactions(const mjModel* m, mjData* d, const RotorRunState&
   }
 }
 
-void RotorSet::advance(const mjModel* m, mjData* d, const RotorRunState& run, PropulsionState* ps) const {
+void RotorSet::advance(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionNow& start,
+                       PropulsionState* ps) const {
   const double dt = m->opt.timestep;
-  // MuJoCo has integrated w with the act_dot of this step's start; the ESC integrators and
-  // the battery step with the same (Euler) values.
+  // MuJoCo has integrated w; the ESC integrators and the battery step (Euler) with the values of
+  // the step's first evaluation, the ones MuJoCo's Euler step used for w.
   for (int i = 0; i < n_; ++i) {
-    ps->esc_integral_A[i] = esc_integral_next(params_[i], gains(i, run), static_cast<int>(ps->saturation[i]),
-                                              ps->esc_integral_A[i], ps->speed_error_rad_s[i], dt);
+    ps->esc_integral_A[i] = esc_integral_next(params_[i], gains(i, run), static_cast<int>(start.saturation[i]),
+                                              ps->esc_integral_A[i], start.speed_error_rad_s[i], dt);
   }
-  const double I = ps->battery_current_A;
+  const double I = start.battery_current_A;
   ps->battery_soc = std::clamp(ps->battery_soc - I * dt / (3600.0 * config_.battery.capacity_Ah), 0.0, 1.0);
   ps->battery_charge_used_C += I * dt;
-  ps->battery_energy_J += ps->battery_power_W * dt;
+  ps->battery_energy_J += start.battery_power_W * dt;
   // The delay lines move down one row (whole rows: the same values as a per-rotor copy, in one
   // memmove instead of 200 scalar copies).
   std::memmove(&ps->command_history[1][0], &ps->command_history[0][0],
@@ -292,16 +313,30 @@ void RotorSet::advance(const mjModel* m, mjData* d, const RotorRunState& run, Pr
   std::memmove(&ps->telemetry_history[1][0], &ps->telemetry_history[0][0],
                sizeof(ps->telemetry_history[0]) * kMaxDelaySteps);
   for (int i = 0; i < n_; ++i) {
-    ps->command_history[0][i] = ps->command[i];
+    ps->command_history[0][i] = start.command[i];
     double& w = d->act[ids_[i].act_adr];
     if (w < 0.0 || condition(i, run, d->time).stalled) w = 0.0;
     const double jitter = config_.telemetry_jitter_us * rng_normal(ps->telemetry_rng);  // drawn always: a fixed stream
     ps->telemetry_history[0][i] = erpm_telemetry_rad_s(w, config_.motor_pole_pairs, jitter);
   }
+  ps->primed = 1.0;
 }
 
-void RotorSet::commands_from_ctrl(const mjData* d, double* u) const {
-  for (int i = 0; i < n_; ++i) u[i] = d->ctrl[ids_[i].ctrl_adr];
+void RotorSet::commands_from_ctrl(const mjModel* m, const mjData* d, double* u) const {
+  // MuJoCo zeroes every control when one is bad (mj_fwdActuation, mjWARN_BADCTRL), and the
+  // plugin reads d->ctrl itself, so it applies the same rule to the same numbers.
+  for (int j = 0; j < m->nu; ++j)
+    if (mju_isBad(d->ctrl[j])) {
+      for (int i = 0; i < n_; ++i) u[i] = 0.0;
+      return;
+    }
+  const bool clamp = !mjDISABLED(mjDSBL_CLAMPCTRL);
+  for (int i = 0; i < n_; ++i) {
+    const int a = ids_[i].actuator;
+    double c = d->ctrl[ids_[i].ctrl_adr];
+    if (clamp && m->actuator_ctrllimited[a]) c = std::clamp(c, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    u[i] = c;
+  }
 }
 
 }  // namespace dualhex::plugin

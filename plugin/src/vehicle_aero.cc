@@ -62,16 +62,21 @@ void VehicleAero::configure(const mjModel*, const VehicleModel& v, const AeroCon
   air_density_kg_m3_ = data.prop.air_density_kg_m3;
 }
 
+AeroNow still_air_now() {
+  AeroNow air{};
+  for (int i = 0; i < kMaxRotors; ++i) air.interference[i] = 1.0;
+  return air;
+}
+
 void VehicleAero::reset(AeroState* as) const {
   *as = AeroState{};
   control::wind_reset(config_.wind, &as->wind);
-  for (int i = 0; i < kMaxRotors; ++i) as->interference[i] = 1.0;
 }
 
-void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run, AeroState* as,
-                        PropulsionState* ps, BodyWrenches* wrenches) const {
+void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run,
+                        const AeroState& state, AeroNow* as, PropulsionNow* ps, BodyWrenches* wrenches) const {
   const double rho = air_density_kg_m3_, R = rotor_radius_m_;
-  const Vec3 wind_W = control::wind_velocity_W(config_.wind, as->wind, d->time);
+  const Vec3 wind_W = control::wind_velocity_W(config_.wind, state.wind, d->time);
   Vec3 total_W = Vec3::Zero();
   Vec3 pos[kMaxRotors], axis[kMaxRotors], v_rel[kMaxRotors], air_rel[kMaxRotors];
   double v_h[kMaxRotors], omega[kMaxRotors], static_thrust[kMaxRotors];
@@ -134,15 +139,15 @@ void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, con
     as->wind_W[k] = wind_W[k];
     as->force_W[k] = total_W[k];
   }
-}
-
-void VehicleAero::advance(const mjModel* m, const mjData* d, AeroState* as) const {
-  if (config_.wind.turbulence == control::Turbulence::kNone) return;
   // Taylor's frozen turbulence: the gusts' spatial pattern passes the vehicle at its speed
   // relative to the mean wind; the height is the vehicle's centre of mass above the floor.
-  const Vec3 v = linear_velocity_W(m, d, mjOBJ_BODY, fuselage_) - config_.wind.mean_W;
-  const double height = d->subtree_com[3 * fuselage_ + 2] - config_.ground_height_m;
-  control::wind_step(config_.wind, m->opt.timestep, height, v.norm(), &as->wind);
+  as->airspeed_m_s = (linear_velocity_W(m, d, mjOBJ_BODY, fuselage_) - config_.wind.mean_W).norm();
+  as->height_m = d->subtree_com[3 * fuselage_ + 2] - config_.ground_height_m;
+}
+
+void VehicleAero::advance(const mjModel* m, const AeroNow& start, AeroState* as) const {
+  if (config_.wind.turbulence == control::Turbulence::kNone) return;
+  control::wind_step(config_.wind, m->opt.timestep, start.height_m, start.airspeed_m_s, &as->wind);
 }
 
 }  // namespace dualhex::plugin

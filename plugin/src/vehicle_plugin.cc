@@ -27,6 +27,8 @@ void store(mjtNum* dst, const T& value) {
   std::memcpy(dst, &value, sizeof(T));
 }
 static_assert(sizeof(RotorRunState) % sizeof(double) == 0 && sizeof(ReferenceFeedforward) == 12 * sizeof(double));
+static_assert(sizeof(HeldPose) == 5 * sizeof(double) && sizeof(PropulsionState) % sizeof(double) == 0 &&
+              sizeof(AeroState) % sizeof(double) == 0);
 }  // namespace
 
 std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* scratch, int instance,
@@ -145,12 +147,12 @@ bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
 }
 
 void VehiclePlugin::compute_sensors(const mjModel* m, mjData* d) const {
-  // The IMU models' specific force: MuJoCo's accelerometer of each IMU site, kept for the next
-  // step's samples (SensorSuite::capture_accel).
-  if (sensors_enabled_)
-    sensors_.capture_accel(m, d, *reinterpret_cast<SensorState*>(state(m, d) + PluginStateLayout::kSensor));
+  // The IMU models' specific force: MuJoCo's accelerometer of each IMU site, kept (with the
+  // tick, committed by advance) for the next step's samples (SensorSuite::capture_accel).
+  ensure_tick(m, d);
+  if (sensors_enabled_) sensors_.capture_accel(m, d, tick_.sensor);
   if (n_plugin_sensors_ == 0) return;
-  const SensorState ss = sensors_enabled_ ? sensor_state(m, d) : SensorState{};
+  const SensorState& ss = tick_.sensor;
   // The estimate only when an estimate sensor asks for it: it is a pass over every body.
   const control::Measurement est = needs_estimate_ ? estimate(m, d) : control::Measurement{};
   for (int j = 0; j < n_plugin_sensors_; ++j) {
@@ -227,11 +229,6 @@ void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> co
   mode_ = controller_ ? ControlMode::kInternal : ControlMode::kExternal;
 }
 
-void VehiclePlugin::set_reference(const control::ReferenceSpec& reference) {
-  reference_ = reference;
-  has_reference_ = true;
-}
-
 bool VehiclePlugin::set_sensors(const mjModel* m, const SensorConfig& config,
                                 const control::EstimatorSettings& estimator, std::string* error) {
   sensors_enabled_ = false;
@@ -245,6 +242,7 @@ bool VehiclePlugin::set_sensors(const mjModel* m, const SensorConfig& config,
 void VehiclePlugin::reset_state(mjtNum* s) const {
   store(s + PluginStateLayout::kRotorRun, rotors_.config().run);
   store(s + PluginStateLayout::kFeedforward, ReferenceFeedforward{});
+  store(s + PluginStateLayout::kHeldPose, HeldPose{});
   PropulsionState ps;
   rotors_.reset(&ps);
   store(s + PluginStateLayout::kPropulsion, ps);
@@ -254,67 +252,72 @@ void VehiclePlugin::reset_state(mjtNum* s) const {
   store(s + PluginStateLayout::kController, control::ControllerState{});
   store(s + PluginStateLayout::kSensor, SensorState{});
   store(s + PluginStateLayout::kEstimator, control::EstimatorState{});
+  // A reset mjData has evaluated nothing yet.
+  tick_ = Tick{};
+  clock_ = StepClock{};
 }
 
-RotorRunState& VehiclePlugin::rotor_run(const mjModel* m, mjData* d) const {
-  return *reinterpret_cast<RotorRunState*>(state(m, d) + PluginStateLayout::kRotorRun);
+RotorRunState VehiclePlugin::rotor_run(const mjModel* m, const mjData* d) const {
+  return load<RotorRunState>(state(m, d) + PluginStateLayout::kRotorRun);
 }
-const RotorRunState& VehiclePlugin::rotor_run(const mjModel* m, const mjData* d) const {
-  return *reinterpret_cast<const RotorRunState*>(state(m, d) + PluginStateLayout::kRotorRun);
+void VehiclePlugin::set_rotor_run(const mjModel* m, mjData* d, const RotorRunState& run) const {
+  store(state(m, d) + PluginStateLayout::kRotorRun, run);
 }
-PropulsionState* VehiclePlugin::propulsion(const mjModel* m, mjData* d) const {
-  return reinterpret_cast<PropulsionState*>(state(m, d) + PluginStateLayout::kPropulsion);
+ReferenceFeedforward VehiclePlugin::feedforward(const mjModel* m, const mjData* d) const {
+  return load<ReferenceFeedforward>(state(m, d) + PluginStateLayout::kFeedforward);
 }
-const PropulsionState& VehiclePlugin::propulsion(const mjModel* m, const mjData* d) const {
-  return *reinterpret_cast<const PropulsionState*>(state(m, d) + PluginStateLayout::kPropulsion);
+void VehiclePlugin::set_feedforward(const mjModel* m, mjData* d, const ReferenceFeedforward& ff) const {
+  store(state(m, d) + PluginStateLayout::kFeedforward, ff);
 }
-const AeroState& VehiclePlugin::aero(const mjModel* m, const mjData* d) const {
-  return *reinterpret_cast<const AeroState*>(state(m, d) + PluginStateLayout::kAero);
+PropulsionState VehiclePlugin::propulsion_state(const mjModel* m, const mjData* d) const {
+  return load<PropulsionState>(state(m, d) + PluginStateLayout::kPropulsion);
+}
+void VehiclePlugin::set_propulsion_state(const mjModel* m, mjData* d, const PropulsionState& ps) const {
+  store(state(m, d) + PluginStateLayout::kPropulsion, ps);
 }
 void VehiclePlugin::restart_wind(const mjModel* m, mjData* d) const {
-  AeroState* as = reinterpret_cast<AeroState*>(state(m, d) + PluginStateLayout::kAero);
-  aero_.reset(as);
-}
-void VehiclePlugin::apply_air(const mjModel* m, mjData* d, PropulsionState* ps, BodyWrenches* wrenches) const {
-  AeroState* as = reinterpret_cast<AeroState*>(state(m, d) + PluginStateLayout::kAero);
-  aero_.apply(m, d, rotors_, rotor_run(m, d), as, ps, wrenches);
-}
-void VehiclePlugin::advance_air(const mjModel* m, mjData* d) const {
-  aero_.advance(m, d, reinterpret_cast<AeroState*>(state(m, d) + PluginStateLayout::kAero));
-}
-ReferenceFeedforward& VehiclePlugin::feedforward(const mjModel* m, mjData* d) const {
-  return *reinterpret_cast<ReferenceFeedforward*>(state(m, d) + PluginStateLayout::kFeedforward);
+  AeroState as;
+  aero_.reset(&as);
+  store(state(m, d) + PluginStateLayout::kAero, as);
 }
 
-control::ControllerState VehiclePlugin::controller_state(const mjModel* m, const mjData* d) const {
+control::ControllerState VehiclePlugin::committed_controller_state(const mjModel* m, const mjData* d) const {
   return load<control::ControllerState>(state(m, d) + PluginStateLayout::kController);
 }
+control::ControllerState VehiclePlugin::controller_state(const mjModel* m, const mjData* d) const {
+  return tick_.valid ? tick_.controller : committed_controller_state(m, d);
+}
 SensorState VehiclePlugin::sensor_state(const mjModel* m, const mjData* d) const {
-  return load<SensorState>(state(m, d) + PluginStateLayout::kSensor);
+  return tick_.valid ? tick_.sensor : load<SensorState>(state(m, d) + PluginStateLayout::kSensor);
 }
 control::EstimatorState VehiclePlugin::estimator_state(const mjModel* m, const mjData* d) const {
-  return load<control::EstimatorState>(state(m, d) + PluginStateLayout::kEstimator);
+  return tick_.valid ? tick_.estimator : load<control::EstimatorState>(state(m, d) + PluginStateLayout::kEstimator);
 }
 
 void VehiclePlugin::commands(const mjModel* m, const mjData* d, double u[6]) const {
   if (mode_ == ControlMode::kExternal || !controller_) {
-    rotors_.commands_from_ctrl(d, u);
+    rotors_.commands_from_ctrl(m, d, u);
     return;
   }
-  const mjtNum* s = state(m, d) + PluginStateLayout::kController + offsetof(control::ControllerState, u) / sizeof(double);
-  for (int i = 0; i < 6; ++i) u[i] = s[i];
+  const control::ControllerState s = controller_state(m, d);
+  for (int i = 0; i < 6; ++i) u[i] = s.u[i];
 }
 
 control::ReferenceSample VehiclePlugin::reference_sample(const mjModel* m, const mjData* d) const {
-  if (has_reference_) return control::evaluate_reference(reference_, d->time);
   control::ReferenceSample ref;
-  if (vehicle_.mocap_reference < 0) return ref;
-  const int k = vehicle_.mocap_reference;
-  ref.p_W = Vec3(d->mocap_pos[3 * k], d->mocap_pos[3 * k + 1], d->mocap_pos[3 * k + 2]);
-  const mjtNum* q = d->mocap_quat + 4 * k;
-  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
-  ref.euler_rad = control::euler_zyx_from_rotation(quat.normalized().toRotationMatrix());
   const auto ff = load<ReferenceFeedforward>(state(m, d) + PluginStateLayout::kFeedforward);
+  if (vehicle_.mocap_reference < 0) {
+    // No reference body: hold the pose of the first step after the reset.
+    const HeldPose held = tick_.valid ? tick_.held : held_pose(m, d);
+    ref.p_W = Vec3(held.p_W[0], held.p_W[1], held.p_W[2]);
+    ref.euler_rad = Vec3(0.0, 0.0, held.yaw_rad);
+  } else {
+    const int k = vehicle_.mocap_reference;
+    ref.p_W = Vec3(d->mocap_pos[3 * k], d->mocap_pos[3 * k + 1], d->mocap_pos[3 * k + 2]);
+    const mjtNum* q = d->mocap_quat + 4 * k;
+    const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+    ref.euler_rad = control::euler_zyx_from_rotation(quat.normalized().toRotationMatrix());
+  }
   ref.v_W = Vec3(ff.v_W[0], ff.v_W[1], ff.v_W[2]);
   ref.a_W = Vec3(ff.a_W[0], ff.a_W[1], ff.a_W[2]);
   // The controller takes the attitude's derivatives as Euler rates and maps them back with the
@@ -324,6 +327,34 @@ control::ReferenceSample VehiclePlugin::reference_sample(const mjModel* m, const
   ref.euler_acc_rad_s2 =
       control::euler_rates_from_body_rate(ref.euler_rad, Vec3(ff.dw_B_rad_s2[0], ff.dw_B_rad_s2[1], ff.dw_B_rad_s2[2]));
   return ref;
+}
+
+HeldPose VehiclePlugin::held_pose(const mjModel* m, const mjData* d) const {
+  HeldPose held = load<HeldPose>(state(m, d) + PluginStateLayout::kHeldPose);
+  if (held.taken == 0.0) {
+    const control::Measurement truth = vehicle_truth(m, d, vehicle_);
+    held.taken = 1.0;
+    for (int k = 0; k < 3; ++k) held.p_W[k] = truth.p_W[k];
+    held.yaw_rad = control::euler_zyx_from_rotation(truth.R_WB).z();
+  }
+  return held;
+}
+
+void VehiclePlugin::write_reference(const mjModel* m, mjData* d, const control::ReferenceSample& ref) const {
+  if (vehicle_.mocap_reference >= 0) {
+    const double e[3] = {ref.euler_rad.x(), ref.euler_rad.y(), ref.euler_rad.z()};
+    set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, e);
+  }
+  ReferenceFeedforward ff{};
+  const Vec3 w_B = control::body_rate_from_euler_rates(ref.euler_rad, ref.euler_rate_rad_s);
+  const Vec3 dw_B = control::body_rate_from_euler_rates(ref.euler_rad, ref.euler_acc_rad_s2);
+  for (int k = 0; k < 3; ++k) {
+    ff.v_W[k] = ref.v_W[k];
+    ff.a_W[k] = ref.a_W[k];
+    ff.w_B[k] = w_B[k];
+    ff.dw_B_rad_s2[k] = dw_B[k];
+  }
+  set_feedforward(m, d, ff);
 }
 
 control::Measurement VehiclePlugin::estimate(const mjModel* m, const mjData* d) const {
@@ -336,48 +367,100 @@ control::Measurement VehiclePlugin::estimate(const mjModel* m, const mjData* d) 
   return out;
 }
 
-control::Measurement VehiclePlugin::sense(const mjModel* m, mjData* d) const {
-  SensorState ss = sensor_state(m, d);
-  control::EstimatorState es = estimator_state(m, d);
+control::Measurement VehiclePlugin::sense(const mjModel* m, const mjData* d) const {
   control::EstimatorInput in;
   control::BootInput boot;
   bool booted = false;
-  sensors_.sample(m, d, ss, &in, &boot, &booted);
-  if (booted) estimator_.initialize(boot, es);
-  estimator_.step(in, es);
-  store(state(m, d) + PluginStateLayout::kSensor, ss);
-  store(state(m, d) + PluginStateLayout::kEstimator, es);
-  control::Measurement out = estimator_.output(es);
+  sensors_.sample(m, d, tick_.sensor, &in, &boot, &booted);
+  if (booted) estimator_.initialize(boot, tick_.estimator);
+  estimator_.step(in, tick_.estimator);
+  control::Measurement out = estimator_.output(tick_.estimator);
   add_telemetry(m, d, &out);
   return out;
 }
 
-void VehiclePlugin::add_telemetry(const mjModel* m, const mjData* d, control::Measurement* out) const {
-  const PropulsionState& ps = propulsion(m, d);
+void VehiclePlugin::add_telemetry(const mjModel*, const mjData*, control::Measurement* out) const {
   for (int f = 0; f < 2; ++f) {
     double sum = 0.0;
-    for (int k = 0; k < 3; ++k) sum += rotors_.telemetry_rad_s(ps, 3 * f + k);
+    for (int k = 0; k < 3; ++k) sum += rotors_.telemetry_rad_s(ps_, 3 * f + k);
     (f == 0 ? out->top : out->bottom).rotor_speed_sum_rad_s = sum;  // the ESCs' eRPM telemetry
   }
 }
 
-void VehiclePlugin::run_controller(const mjModel* m, mjData* d) const {
+void VehiclePlugin::tick(const mjModel* m, const mjData* d) const {
+  tick_.controller = committed_controller_state(m, d);
+  tick_.sensor = load<SensorState>(state(m, d) + PluginStateLayout::kSensor);
+  tick_.estimator = load<control::EstimatorState>(state(m, d) + PluginStateLayout::kEstimator);
+  if (vehicle_.mocap_reference < 0) tick_.held = held_pose(m, d);
+  tick_.valid = true;
   if (mode_ == ControlMode::kExternal || !controller_) {
     if (sensors_enabled_) sense(m, d);  // the estimate is still made and readable
     return;
   }
-  control::ControllerState s = controller_state(m, d);
   // The loops are scheduled on the step's time k dt (loop_schedule.h), free of d->time's
-  // accumulated rounding. A second call at one instant (a repeated mj_forward) would compute
-  // the measurement only to find no loop due. (Sensors mode keeps its own idempotent sampling.)
+  // accumulated rounding.
   const double t = control::step_time(d->time, m->opt.timestep);
-  if (!sensors_enabled_ && !controller_->due(t, s)) return;
+  if (!sensors_enabled_ && !controller_->due(t, tick_.controller)) return;
   const control::Measurement meas = sensors_enabled_ ? sense(m, d) : ideal_measurement(m, d, vehicle_);
-  const control::ReferenceSample ref = reference_sample(m, d);
-  if (controller_->step(t, meas, ref, s)) store(state(m, d) + PluginStateLayout::kController, s);
-  // The ghost shows the trajectory (the mocap body is the reference only without one).
-  if (has_reference_ && vehicle_.mocap_reference >= 0)
-    set_mocap_pose(d, vehicle_.mocap_reference, ref.p_W, s.ref_euler_rad);
+  controller_->step(t, meas, reference_sample(m, d), tick_.controller);
+}
+
+void VehiclePlugin::ensure_tick(const mjModel* m, const mjData* d) const {
+  if (!tick_.valid) {
+    ps_ = rotors_.primed(d, rotor_run(m, d), propulsion_state(m, d));
+    tick(m, d);
+  }
+}
+
+void VehiclePlugin::compute_passive(const mjModel* m, mjData* d) const {
+  const bool first = clock_.begin(m, d);
+  const RotorRunState run = rotor_run(m, d);
+  ps_ = rotors_.primed(d, run, propulsion_state(m, d));
+  if (first) tick(m, d);
+  BodyWrenches wrenches;  // summed per body, one mj_applyFT each (body_wrenches.h)
+  // The air's factors on the thrusts, before they are solved.
+  aero_.apply(m, d, rotors_, run, load<AeroState>(state(m, d) + PluginStateLayout::kAero), &air_, &now_, &wrenches);
+  if (first) start_air_ = air_;
+  // The spin-up reaction needs dw/dt: the same solve as the actuator stage's whenever the
+  // command comes from the state (internal mode, or a latency of a step or more).
+  double u[kMaxRotors];
+  commands(m, d, u);
+  rotors_.solve(d, u, run, ps_, &now_);
+  rotors_.apply_reactions(m, d, run, now_, &wrenches);
+  wrenches.apply(m, d);
+}
+
+void VehiclePlugin::compute_act_dot(const mjModel* m, mjData* d) const {
+  const bool first = clock_.begin(m, d);
+  const RotorRunState run = rotor_run(m, d);
+  ps_ = rotors_.primed(d, run, propulsion_state(m, d));  // also after mj_forwardSkip past the passive stage
+  ensure_tick(m, d);
+  double u[kMaxRotors];
+  commands(m, d, u);  // ctrl as MuJoCo has just checked it
+  rotors_.solve(d, u, run, ps_, &now_);
+  rotors_.act_dot(d, now_);
+  if (first) start_now_ = now_;
+}
+
+void VehiclePlugin::compute_actuator(const mjModel* m, mjData* d) const { rotors_.thrust(d, rotor_run(m, d), now_); }
+
+void VehiclePlugin::advance(const mjModel* m, mjData* d) const {
+  mjtNum* s = state(m, d);
+  if (tick_.valid) {
+    store(s + PluginStateLayout::kController, tick_.controller);
+    store(s + PluginStateLayout::kSensor, tick_.sensor);
+    store(s + PluginStateLayout::kEstimator, tick_.estimator);
+    if (vehicle_.mocap_reference < 0) store(s + PluginStateLayout::kHeldPose, tick_.held);
+  }
+  const RotorRunState run = rotor_run(m, d);
+  PropulsionState ps = ps_;
+  rotors_.advance(m, d, run, start_now_, &ps);
+  store(s + PluginStateLayout::kPropulsion, ps);
+  AeroState as = load<AeroState>(s + PluginStateLayout::kAero);
+  aero_.advance(m, start_air_, &as);
+  store(s + PluginStateLayout::kAero, as);
+  tick_.valid = false;
+  clock_.end_step();
 }
 
 }  // namespace dualhex::plugin

@@ -107,7 +107,6 @@ class ViewerStart {
     plugin::VehiclePlugin* p = plugin::VehiclePlugin::of(pm, pd);
     if (!p) throw nb::value_error("the viewer's data has no dualhex.vehicle plugin object");
     *p = sim_->plugin();  // the copy of engine_plugin.cc's Glue::copy
-    p->clear_reference();
     mj_setState(pm, pd, state_.data(), kStateSpec);
   }
 

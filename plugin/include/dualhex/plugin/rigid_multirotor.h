@@ -24,6 +24,7 @@
 #include "dualhex/controller/reference.h"
 #include "dualhex/controller/rigid_controller.h"
 #include "dualhex/plugin/rotor_set.h"
+#include "dualhex/plugin/step_clock.h"
 
 namespace dualhex::plugin {
 
@@ -63,22 +64,17 @@ class RigidMultirotor {
   static int state_size() { return kControllerOffset + control::kRigidControllerStateDoubles; }
   // The state of a fresh or reset mjData (the per-run rotor settings of the config).
   void reset_state(mjtNum* state) const;
-  PropulsionState* propulsion(const mjModel* m, mjData* d) const {
-    return reinterpret_cast<PropulsionState*>(state(m, d) + kPropulsionOffset);
-  }
-  const PropulsionState& propulsion(const mjModel* m, const mjData* d) const {
-    return *reinterpret_cast<const PropulsionState*>(state(m, d) + kPropulsionOffset);
-  }
-  // The controller: the first part of the PASSIVE compute (the rotors' part is engine_plugin.cc's).
-  void run_controller(const mjModel* m, mjData* d) const;
-  const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const {
-    return *reinterpret_cast<const RotorRunState*>(state(m, d));
-  }
-  // No aerodynamics on the comparison vehicles (docs/efficiency.md says why it does not matter there).
-  void apply_air(const mjModel*, mjData*, PropulsionState*, BodyWrenches*) const {}
-  void advance_air(const mjModel*, mjData*) const {}
+  PropulsionState propulsion_state(const mjModel* m, const mjData* d) const;
+  void set_propulsion_state(const mjModel* m, mjData* d, const PropulsionState& ps) const;
+  const PropulsionNow& propulsion_now() const { return now_; }
+  RotorRunState rotor_run(const mjModel* m, const mjData* d) const;
   // The commands the rotors follow now (the controller's, or d->ctrl without one).
   void commands(const mjModel* m, const mjData* d, double* u) const;
+  // The stages (engine_plugin.cc).
+  void compute_passive(const mjModel* m, mjData* d) const;
+  void compute_act_dot(const mjModel* m, mjData* d) const;
+  void compute_actuator(const mjModel* m, mjData* d) const;
+  void advance(const mjModel* m, mjData* d) const;
 
  private:
   RigidMultirotor() = default;
@@ -86,11 +82,19 @@ class RigidMultirotor {
   const mjtNum* state(const mjModel* m, const mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
 
   int instance_ = -1;
-  int body_ = -1, root_qpos_ = -1, root_dof_ = -1, mocap_reference_ = -1;
+  // The controller's tick at the step's first evaluation (derived; advance commits it).
+  void tick(const mjModel* m, const mjData* d) const;
+  int body_ = -1, root_qpos_ = -1, root_dof_ = -1;
   RotorSet rotors_;
   control::RigidVehicleParams params_;
   std::shared_ptr<const control::RigidController> controller_;
   control::ReferenceSpec reference_;
+  // This evaluation (derived, per mjData, copied by mj_copyData).
+  mutable StepClock clock_;
+  mutable bool tick_valid_ = false;
+  mutable control::RigidControllerState tick_{};
+  mutable PropulsionState ps_{};
+  mutable PropulsionNow now_ = free_air_propulsion_now(), start_now_ = free_air_propulsion_now();
 };
 
 }  // namespace dualhex::plugin

@@ -3,10 +3,13 @@
 //
 // Each rotor is an actuator of the plugin instance, <actuator><plugin instance=...>, on a
 // site whose z axis is the rotor axis, with actdim="1": its activation is the rotor speed
-// w (rad/s). The rotors share one battery. Per step:
-//   solve        (PASSIVE compute, after the controller) every rotor's ESC, motor and the
-//                battery at this instant (rotor_model.h): voltage, current, torque, dw/dt,
-//                battery voltage and current, into PropulsionState (mjData);
+// w (rad/s). The rotors share one battery. Per evaluation of the step (engine_plugin.cc):
+//   solve        every rotor's ESC, motor and the battery at this instant (rotor_model.h):
+//                voltage, current, torque, dw/dt, battery voltage and current, into
+//                PropulsionNow (derived, in the plugin object). In the actuator stage
+//                (actuator_act_dot) for act_dot, after MuJoCo has clamped and checked ctrl;
+//                also in the passive stage for the spin-up reaction (the same value whenever
+//                the command comes from the state: internal mode, or any latency >= 1 step);
 //   reactions    the gyroscopic -w_F x h and spin-up -spin I_r dw/dt z reactions of the
 //                spinning rotors on the body that carries them, into qfrc_passive;
 //   act_dot      dw/dt as solved;
@@ -14,9 +17,10 @@
 //                the gear "0 0 1 0 0 -/+kappa" turns the same force into the drag torque
 //                -/+kappa f about the axis, so MuJoCo's qfrc_actuator holds the whole
 //                rotor wrench (kappa = C_T/C_L is a transmission ratio: the gear is its place);
-//   advance      the ESC integrators, the battery's charge, the command and telemetry
-//                delay lines (Euler, after MuJoCo integrated w); w kept >= 0
-//                and at 0 for a stalled rotor.
+//   advance      once per step: the ESC integrators and the battery's charge with the
+//                values of the step's first evaluation (so RK4's later stages do not leak
+//                in), the command and telemetry delay lines; w kept >= 0 and at 0 for a
+//                stalled rotor.
 // Constants come from the instance's <config> (plugin/README.md, table of keys); the
 // per-run values that may differ between two mjData of one model (imperfection scales,
 // faults) live in RotorRunState, the evolving ones in PropulsionState, both in plugin_state.
@@ -60,21 +64,28 @@ constexpr int kRotorRunStateDoubles = sizeof(RotorRunState) / sizeof(double);
 inline constexpr double kNeverS = 1e300;
 RotorRunState default_rotor_run_state();
 
-// The evolving propulsion state and this instant's solution, stored in plugin_state.
+// The evolving propulsion state, stored in plugin_state (mjData): only what evolves.
 struct PropulsionState {
-  // evolving (advance)
+  // 0 after a reset: the next evaluation takes each spinning rotor to have run at its speed in
+  // d->act (ESC integrator and delay lines in its steady state, hold_speed), so that a keyframe
+  // or a hand-set act starts without a transient; advance stores the primed values and sets 1.
+  double primed;
   double esc_integral_A[kMaxRotors];
-  double command_history[kMaxDelaySteps][kMaxRotors];    // DShot commands sent, [0] the last step's
+  double command_history[kMaxDelaySteps][kMaxRotors];        // DShot commands sent, [0] the last step's
   double telemetry_history[kMaxDelaySteps + 1][kMaxRotors];  // eRPM readings, [0] of the present speed
   double battery_soc;
   double battery_charge_used_C;   // integral of the battery current (for the energy balance)
   double battery_energy_J;        // integral of v_bat i_bat
   RngState telemetry_rng;
-  // this instant: the air's factor on each rotor's thrust (1 in free air; vehicle_aero.h sets
-  // it before solve), then solve's results
+};
+
+// This instant's propulsion, derived from the state and the command (never stored in
+// plugin_state: it lives in the plugin's per-mjData object, which mj_copyData copies).
+struct PropulsionNow {
+  // the air's factor on each rotor's thrust (1 in free air; vehicle_aero.h sets it before solve)
   double aero_thrust_factor[kMaxRotors];
   double aero_torque_factor[kMaxRotors];  // on the prop's drag torque (a slipstream changes it unlike the thrust)
-  double command[kMaxRotors];         // the DShot command the controller sends now
+  double command[kMaxRotors];         // the DShot command sent now (the controller's or ctrl)
   double omega_ref_rad_s[kMaxRotors]; // the speed the ESC follows now (after the latency)
   double speed_error_rad_s[kMaxRotors];
   double omega_dot_rad_s2[kMaxRotors];
@@ -86,6 +97,7 @@ struct PropulsionState {
   double current_limited[kMaxRotors];
   double battery_V, battery_current_A, battery_power_W;
 };
+PropulsionNow free_air_propulsion_now();
 constexpr int kPropulsionStateDoubles = sizeof(PropulsionState) / sizeof(double);
 
 // The instance's rotor constants (config keys; defaults are propulsion_data.h's).
@@ -123,31 +135,42 @@ class RotorSet {
   double speed(const mjData* d, int i) const { return d->act[ids_[i].act_adr]; }
   // The state of a fresh or reset mjData.
   void reset(PropulsionState* ps) const;
+  // The state as the step uses it: ps, primed from d->act when a reset left it unprimed.
+  PropulsionState primed(const mjData* d, const RotorRunState& run, const PropulsionState& ps) const;
   // Puts rotor i at speed w in its steady state (act, ESC integrator, command and telemetry
   // delay lines), as if it had run there for a while; start_at_speed does it for all.
   void hold_speed(mjData* d, int i, double omega_rad_s, const RotorRunState& run, PropulsionState* ps) const;
   void start_at_speed(mjData* d, double omega_rad_s, const RotorRunState& run, PropulsionState* ps) const;
   // ESCs, motors and battery at this instant for commands u[0..N-1] (the PASSIVE compute).
-  void solve(const mjData* d, const double* u, const RotorRunState& run, PropulsionState* ps) const;
+  // u: the newest command (the controller's or ctrl); the ESC follows it after the latency.
+  void solve(const mjData* d, const double* u, const RotorRunState& run, const PropulsionState& ps,
+             PropulsionNow* now) const;
   // Adds the gyroscopic and spin-up reactions to *wrenches (after solve; the caller applies them).
-  void apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionState& ps,
+  void apply_reactions(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionNow& now,
                        BodyWrenches* wrenches) const;
   // dw/dt of every rotor into d->act_dot (as solved).
-  void act_dot(mjData* d, const PropulsionState& ps) const;
+  void act_dot(mjData* d, const PropulsionNow& now) const;
   // Every rotor's thrust into d->actuator_force.
-  void thrust(mjData* d, const RotorRunState& run, const PropulsionState& ps) const;
+  void thrust(mjData* d, const RotorRunState& run, const PropulsionNow& now) const;
   // Rotor i's thrust at this instant: C_L w^2, its condition and the air's factor; static_thrust_N
   // without the air's factor (what sets its slipstream and, times the torque factor, its drag).
-  double thrust_N(const mjData* d, int i, const RotorRunState& run, const PropulsionState& ps) const;
+  double thrust_N(const mjData* d, int i, const RotorRunState& run, const PropulsionNow& now) const;
   double static_thrust_N(const mjData* d, int i, const RotorRunState& run) const;
-  // After MuJoCo's integration: ESC integrators, battery, delay lines, speed bounds.
-  void advance(const mjModel* m, mjData* d, const RotorRunState& run, PropulsionState* ps) const;
+  // After MuJoCo's integration: ESC integrators and battery with the values of the step's start
+  // (`start`, the solve at the step's first evaluation), delay lines, speed bounds.
+  void advance(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionNow& start,
+               PropulsionState* ps) const;
+  int command_delay_steps() const { return command_delay_; }
   // The speed the flight controller reads for rotor i (eRPM telemetry after its latency).
   double telemetry_rad_s(const PropulsionState& ps, int i) const { return ps.telemetry_history[telemetry_delay_][i]; }
-  // External mode: the commands in d->ctrl.
-  void commands_from_ctrl(const mjData* d, double* u) const;
+  // External mode: the commands in d->ctrl as MuJoCo's actuator stage takes them: clamped to
+  // ctrlrange (unless mjDSBL_CLAMPCTRL), and all zero when any control of the model is NaN or
+  // infinite (MuJoCo's mjWARN_BADCTRL rule for its own actuators).
+  void commands_from_ctrl(const mjModel* m, const mjData* d, double* u) const;
 
  private:
+  // Rotor i's ESC integrator and delay lines as if it had run at speed w (act untouched).
+  void hold_values(const mjData* d, int i, double omega_rad_s, const RotorRunState& run, PropulsionState* ps) const;
   EscGains gains(int i, const RotorRunState& run) const { return esc_gains(params_[i], run.motor_tau_scale[i]); }
   int n_ = 0;
   std::array<RotorIds, kMaxRotors> ids_{};

@@ -40,14 +40,20 @@ struct AeroConfig {
 };
 bool read_aero_config(ConfigReader& config, AeroConfig* out);
 
+// What evolves: the turbulence (plugin_state).
 struct AeroState {
   control::WindState wind;
-  // this instant (apply; each rotor's whole thrust and torque factors are PropulsionState's
-  // aero_thrust_factor and aero_torque_factor, which the rotors read)
+};
+// This instant (derived, in the plugin object): the slipstreams' factors, the wind, the force,
+// and what the turbulence's next step reads (taken at the step's first evaluation).
+struct AeroNow {
   double interference[kMaxRotors];    // the slipstreams' thrust factor (1 for the top rotors)
   double wind_W[3];                   // m/s, at the vehicle
   double force_W[3];                  // N, sum of the aerodynamic forces (H-forces and drag)
+  double airspeed_m_s = 0.0;          // the vehicle's speed relative to the mean wind
+  double height_m = 0.0;              // its centre of mass above the floor
 };
+AeroNow still_air_now();
 constexpr int kAeroStateDoubles = sizeof(AeroState) / sizeof(double);
 
 class VehicleAero {
@@ -60,12 +66,12 @@ class VehicleAero {
   void set_config(const AeroConfig& config) { config_ = config; }
 
   void reset(AeroState* as) const;
-  // Factors into ps->aero_thrust_factor / aero_torque_factor (the slipstreams' also into as),
+  // Factors into now->aero_thrust_factor / aero_torque_factor (the slipstreams' also into air),
   // forces and torques into *wrenches (PASSIVE compute; the caller applies them).
-  void apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run, AeroState* as,
-             PropulsionState* ps, BodyWrenches* wrenches) const;
-  // One turbulence step (advance).
-  void advance(const mjModel* m, const mjData* d, AeroState* as) const;
+  void apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run, const AeroState& as,
+             AeroNow* air, PropulsionNow* now, BodyWrenches* wrenches) const;
+  // One turbulence step (advance), from the step's first evaluation `start`.
+  void advance(const mjModel* m, const AeroNow& start, AeroState* as) const;
 
  private:
   AeroConfig config_;

@@ -6,18 +6,25 @@
 // d->plugin_state (PluginStateLayout), so mj_copyData, mj_getState(mjSTATE_FULLPHYSICS) /
 // mj_setState and mujoco.rollout continue a flight bit for bit.
 //
-// Where it runs inside mj_step:
-//   PASSIVE compute  (mj_passive, position and velocity stages done): the sensors and the
-//                    estimator, the controller at its own rates (scheduled on the step time, loop_schedule.h), the
-//                    reference ghost; then the rotors' gyroscopic and spin-up reactions, which
-//                    need this instant's command.
-//   actuator_act_dot the rotor speed dynamics, at the controller's command (internal mode) or
-//                    at d->ctrl (external mode).
+// Where it runs inside mj_step (MuJoCo's stage contracts: compute writes derived values only,
+// what evolves changes in advance; ctrl is read in the actuator stage):
+//   PASSIVE compute  (position and velocity stages done) at the step's first evaluation
+//                    (step_clock.h): the sensors, the estimator and the controller's tick, into
+//                    the plugin object (derived; held through RK4's later stages); then the air
+//                    and the rotors' gyroscopic and spin-up reactions.
+//   actuator_act_dot the ESCs, motors and battery (rotor_set.h) at the controller's command
+//                    (internal mode) or at d->ctrl as MuJoCo's actuator stage takes it
+//                    (external mode), after the command latency; dw/dt into act_dot.
 //   ACTUATOR compute thrust C_L w^2 into actuator_force (the gear adds the drag torque).
-//   SENSOR compute   (acceleration stage) the plugin sensors' outputs (plugin_sensors.h).
-//   advance          clamps the rotor speeds to [0, w_max].
+//   SENSOR compute   (acceleration stage) the plugin sensors' outputs (plugin_sensors.h) and
+//                    the IMUs' specific force for the next sample.
+//   advance          once per step: commits the tick (controller, sensors, estimator), the
+//                    ESC integrators, battery, delay lines and turbulence with the values of the
+//                    step's first evaluation; clamps the rotor speeds to [0, w_max].
 //   visualize        the thrust arrows.
-// It never writes xfrc_applied, qfrc_applied or ctrl: those stay the user's.
+// It never writes xfrc_applied, qfrc_applied, ctrl or mocap: those stay the user's. A
+// trajectory is flown by writing the reference mocap body and the feedforward before each step
+// (write_reference below), as any user would.
 #pragma once
 
 #include <array>
@@ -32,6 +39,7 @@
 #include "dualhex/plugin/plugin_sensors.h"
 #include "dualhex/plugin/rotor_set.h"
 #include "dualhex/plugin/sensors.h"
+#include "dualhex/plugin/step_clock.h"
 #include "dualhex/plugin/vehicle_aero.h"
 #include "dualhex/plugin/vehicle_model.h"
 
@@ -51,11 +59,20 @@ struct ReferenceFeedforward {
   double dw_B_rad_s2[3]; // rad/s^2, its angular acceleration
 };
 
+// Without a reference mocap body the vehicle holds the pose it had at its first step after a
+// reset (taken then, kept in plugin_state).
+struct HeldPose {
+  double taken;    // 0 until the first step after a reset
+  double p_W[3];   // m
+  double yaw_rad;
+};
+
 // Where the plugin's state sits in its plugin_state block (doubles).
 struct PluginStateLayout {
   static constexpr int kRotorRun = 0;
   static constexpr int kFeedforward = kRotorRun + kRotorRunStateDoubles;
-  static constexpr int kPropulsion = kFeedforward + sizeof(ReferenceFeedforward) / sizeof(double);
+  static constexpr int kHeldPose = kFeedforward + sizeof(ReferenceFeedforward) / sizeof(double);
+  static constexpr int kPropulsion = kHeldPose + sizeof(HeldPose) / sizeof(double);
   static constexpr int kAero = kPropulsion + kPropulsionStateDoubles;
   static constexpr int kController = kAero + kAeroStateDoubles;
   static constexpr int kSensor = kController + control::kControllerStateDoubles;
@@ -75,11 +92,8 @@ class VehiclePlugin {
   static const VehiclePlugin* of(const mjModel* m, const mjData* d);
 
   // --- configuration (per mjData; copied by mj_copyData) ---------------------------------
-  // Replaces the controller (settings, nominal vehicle) and, when `reference` is given,
-  // follows that trajectory instead of the mocap body (and moves the ghost to it).
+  // Replaces the controller (settings, nominal vehicle); null: external mode.
   void set_controller(std::shared_ptr<const control::Controller> controller);
-  void set_reference(const control::ReferenceSpec& reference);
-  void clear_reference() { has_reference_ = false; }
   // Sensors mode: the controller reads the estimator's output, computed just before it from
   // the sensor models. Ideal mode (config.mode == kIdeal): the truth. False and *error if the
   // model lacks the sensors.
@@ -89,14 +103,17 @@ class VehiclePlugin {
   // --- per-run settings, in d->plugin_state ---------------------------------------------
   // Rotor faults (from fault_time_s[i] on, rotor i makes fault_thrust_scale[i] of its thrust
   // and drag) and imperfection scales; a fresh or reset mjData starts from the config's.
-  RotorRunState& rotor_run(const mjModel* m, mjData* d) const;
-  const RotorRunState& rotor_run(const mjModel* m, const mjData* d) const;
-  ReferenceFeedforward& feedforward(const mjModel* m, mjData* d) const;
-  // ESCs, motors and battery: their evolving state and this instant's currents and voltages.
-  PropulsionState* propulsion(const mjModel* m, mjData* d) const;
-  const PropulsionState& propulsion(const mjModel* m, const mjData* d) const;
-  // The air: the wind at the vehicle, each rotor's aerodynamic factors, the aerodynamic force.
-  const AeroState& aero(const mjModel* m, const mjData* d) const;
+  RotorRunState rotor_run(const mjModel* m, const mjData* d) const;
+  void set_rotor_run(const mjModel* m, mjData* d, const RotorRunState& run) const;
+  ReferenceFeedforward feedforward(const mjModel* m, const mjData* d) const;
+  void set_feedforward(const mjModel* m, mjData* d, const ReferenceFeedforward& ff) const;
+  // ESCs, motors and battery: their evolving state (plugin_state), and this instant's currents,
+  // voltages and torques (derived at the last evaluation of d: mj_forward or mj_step).
+  PropulsionState propulsion_state(const mjModel* m, const mjData* d) const;
+  void set_propulsion_state(const mjModel* m, mjData* d, const PropulsionState& ps) const;
+  const PropulsionNow& propulsion_now() const { return now_; }
+  // The air at the last evaluation: the wind at the vehicle, the slipstreams' factors, the force.
+  const AeroNow& aero_now() const { return air_; }
   // Wind and aerodynamic switches (per mjData, copied with it; the config keys' by default).
   // The turbulence state restarts from the wind's seed at the next mj_resetData (or call
   // restart_wind).
@@ -109,19 +126,24 @@ class VehiclePlugin {
   const VehicleModel& vehicle() const { return vehicle_; }
   const RotorSet& rotors() const { return rotors_; }
   const control::Controller* controller() const { return controller_.get(); }
-  bool has_reference() const { return has_reference_; }
-  const control::ReferenceSpec& reference() const { return reference_; }
-  // The reference the controller follows at d->time: the trajectory, or the mocap pose
-  // with the feedforward array.
+  // The reference the controller follows at d->time: the mocap pose with the feedforward
+  // (the initial pose, held, in a model without a reference mocap body).
   control::ReferenceSample reference_sample(const mjModel* m, const mjData* d) const;
+  // Writes a reference sample as a user would before a step: the mocap body's pose and the
+  // feedforward (the attitude's rates as body rates). No-op on the pose without a mocap body.
+  void write_reference(const mjModel* m, mjData* d, const control::ReferenceSample& ref) const;
   bool sensors_enabled() const { return sensors_enabled_; }
   const SensorSuite& sensors() const { return sensors_; }
   const control::Estimator& estimator() const { return estimator_; }
   // What the controller sees in d: the estimate (sensors mode, once booted) or the truth.
   control::Measurement estimate(const mjModel* m, const mjData* d) const;
+  // The controller, sensors and estimator at the last evaluation of d, with this instant's
+  // tick in (what advance commits); before any evaluation, the committed state.
   control::ControllerState controller_state(const mjModel* m, const mjData* d) const;
   SensorState sensor_state(const mjModel* m, const mjData* d) const;
   control::EstimatorState estimator_state(const mjModel* m, const mjData* d) const;
+  // The committed controller state in plugin_state (the last step's tick).
+  control::ControllerState committed_controller_state(const mjModel* m, const mjData* d) const;
   // The six commands the rotors follow now (the controller's, or d->ctrl in external mode).
   void commands(const mjModel* m, const mjData* d, double u[6]) const;
 
@@ -131,21 +153,26 @@ class VehiclePlugin {
   static int sensor_size(const mjModel* m, int sensor_id);
   // The state of a fresh or reset mjData (the per-run rotor settings of the config).
   void reset_state(mjtNum* state) const;
-  // The sensors, the estimator and the controller: the first part of the PASSIVE compute (the
-  // rotors' part, the same for every vehicle, is engine_plugin.cc's).
-  void run_controller(const mjModel* m, mjData* d) const;
+  // The stages (engine_plugin.cc calls them; see the top of this file).
+  void compute_passive(const mjModel* m, mjData* d) const;
+  void compute_act_dot(const mjModel* m, mjData* d) const;
+  void compute_actuator(const mjModel* m, mjData* d) const;
   void compute_sensors(const mjModel* m, mjData* d) const;
-  // The air before the rotors are solved (PASSIVE compute), and its step (advance).
-  void apply_air(const mjModel* m, mjData* d, PropulsionState* ps, BodyWrenches* wrenches) const;
-  void advance_air(const mjModel* m, mjData* d) const;
+  void advance(const mjModel* m, mjData* d) const;
 
  private:
   VehiclePlugin() = default;
   bool bind_plugin_sensors(const mjModel* m, std::string* error);
   mjtNum* state(const mjModel* m, mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
   const mjtNum* state(const mjModel* m, const mjData* d) const { return d->plugin_state + m->plugin_stateadr[instance_]; }
-  // Runs the sensors and the estimator (idempotent at one time) and returns the estimate.
-  control::Measurement sense(const mjModel* m, mjData* d) const;
+  // The tick of this step's first evaluation into tick_ (from the committed state): the sensors,
+  // the estimator and the controller. ensure_tick makes it if this evaluation has none yet.
+  void tick(const mjModel* m, const mjData* d) const;
+  void ensure_tick(const mjModel* m, const mjData* d) const;
+  // The held pose: the stored one, or this instant's pose when none has been taken yet.
+  HeldPose held_pose(const mjModel* m, const mjData* d) const;
+  // Runs the sensors and the estimator on tick_ and returns the estimate.
+  control::Measurement sense(const mjModel* m, const mjData* d) const;
   // The frames' rotor speed sums as the ESCs report them (sensors mode).
   void add_telemetry(const mjModel* m, const mjData* d, control::Measurement* out) const;
 
@@ -155,8 +182,6 @@ class VehiclePlugin {
   VehicleModel vehicle_;
   VehicleAero aero_;
   std::shared_ptr<const control::Controller> controller_;
-  bool has_reference_ = false;
-  control::ReferenceSpec reference_;
   bool sensors_enabled_ = false;
   SensorSuite sensors_;
   control::Estimator estimator_;
@@ -164,6 +189,20 @@ class VehiclePlugin {
   int n_plugin_sensors_ = 0;
   bool needs_estimate_ = false;     // an estimate_* sensor is bound
   int imu_site_[3] = {-1, -1, -1};  // imu_fuselage, imu_top, imu_bottom (ideal readings)
+
+  // --- this evaluation: derived values, per mjData (plugin_data), copied by mj_copyData ------
+  struct Tick {
+    bool valid = false;  // made at this step's first evaluation, not yet committed
+    control::ControllerState controller{};
+    SensorState sensor{};
+    control::EstimatorState estimator{};
+    HeldPose held{};  // the pose held without a reference body
+  };
+  mutable StepClock clock_;
+  mutable Tick tick_;
+  mutable PropulsionState ps_{};                  // the propulsion state this evaluation uses (primed)
+  mutable PropulsionNow now_ = free_air_propulsion_now(), start_now_ = free_air_propulsion_now();
+  mutable AeroNow air_ = still_air_now(), start_air_ = still_air_now();
 };
 
 }  // namespace dualhex::plugin
