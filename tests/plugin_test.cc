@@ -1485,4 +1485,182 @@ TEST(PluginSensors, UnknownSensorNameIsRejected) {
       << error;
 }
 
+
+// --- MuJoCo's stage contracts (issue 24) ----------------------------------------------------
+// The whole FULLPHYSICS state (plugin_state included), for bitwise comparisons.
+std::vector<double> FullState(const mjModel* m, const mjData* d) {
+  std::vector<double> x(mj_stateSize(m, mjSTATE_FULLPHYSICS));
+  mj_getState(m, d, x.data(), mjSTATE_FULLPHYSICS);
+  return x;
+}
+
+// Alternating commands in external mode: mj_step1, then ctrl, then mj_step2 leaves exactly what
+// mj_step with that ctrl leaves, at latency 0 and at the default one step.
+void CheckStep1CtrlStep2(const std::string& latency) {
+  auto a = MakeSim({}, {{"mode", "external"}, {"command_latency", latency}});
+  auto b = MakeSim({}, {{"mode", "external"}, {"command_latency", latency}});
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  StartHovering(*a, 1.0);
+  StartHovering(*b, 1.0);
+  for (int n = 0; n < 50; ++n) {
+    const double u = n % 2 == 0 ? 0.62 : 0.48;
+    for (int i = 0; i < 6; ++i) a->d->ctrl[a->v().rotor_ids[i].actuator] = u;
+    mj_step(a->m.get(), a->d.get());
+    mj_step1(b->m.get(), b->d.get());
+    for (int i = 0; i < 6; ++i) b->d->ctrl[b->v().rotor_ids[i].actuator] = u;
+    mj_step2(b->m.get(), b->d.get());
+  }
+  EXPECT_TRUE(SameBits(FullState(a->m.get(), a->d.get()), FullState(b->m.get(), b->d.get()))) << "latency " << latency;
+  // Not vacuous: the alternating commands moved the rotors apart from the hover speed.
+  EXPECT_GT(std::fabs(a->d->act[a->v().rotor_ids[0].act_adr] - b->d->act[b->v().rotor_ids[0].act_adr]) +
+                std::fabs(a->d->act[a->v().rotor_ids[0].act_adr] - 1300.0), 1.0);
+  ExpectNoWarnings(a->d.get());
+}
+TEST(PluginStages, Step1CtrlStep2EqualsStepAtLatencyZero) { CheckStep1CtrlStep2("0"); }
+TEST(PluginStages, Step1CtrlStep2EqualsStepAtDefaultLatency) { CheckStep1CtrlStep2("0.001"); }
+
+// mjd_transitionFD perturbs ctrl and re-runs the actuator stage: with latency 0 its rows of act
+// by ctrl are the rotors' d(w_next)/d(u), equal to a finite difference of whole mj_steps (the
+// same eps: both difference the same function). eps 0.01 is 20 DShot steps (1/1999 each): a
+// smaller one would difference the quantisation's stairs.
+TEST(PluginStages, TransitionDerivativesSeeTheCommand) {
+  auto s = MakeSim({}, {{"mode", "external"}, {"command_latency", "0"}});
+  ASSERT_NE(s, nullptr);
+  StartHovering(*s, 1.0);
+  for (int n = 0; n < 20; ++n) mj_step(s->m.get(), s->d.get());
+  const mjModel* m = s->m.get();
+  const int nx = 2 * m->nv + m->na, nu = m->nu;
+  const double eps = 0.01;
+  std::vector<double> A(nx * nx), B(nx * nu);
+  mjd_transitionFD(m, s->d.get(), eps, 1, A.data(), B.data(), nullptr, nullptr);
+  DataPtr work = MakeData(m);
+  const std::vector<double> x0 = FullState(m, s->d.get());
+  for (int i = 0; i < 6; ++i) {
+    const int a = s->v().rotor_ids[i].actuator, row = 2 * m->nv + s->v().rotor_ids[i].act_adr;
+    double w[2];
+    for (int k = 0; k < 2; ++k) {
+      mj_setState(m, work.get(), x0.data(), mjSTATE_FULLPHYSICS);
+      mju_copy(work->ctrl, s->d->ctrl, nu);
+      work->ctrl[a] += k == 0 ? eps : -eps;
+      mj_step(m, work.get());
+      w[k] = work->act[s->v().rotor_ids[i].act_adr];
+    }
+    const double fd = (w[0] - w[1]) / (2 * eps), b = B[row * nu + a];  // B is row-major nx x nu
+    std::cout << "[ measured ] rotor " << i + 1 << ": d w_next / d u = " << b << " rad/s (FD of mj_step " << fd << ")\n";
+    EXPECT_GT(std::fabs(b), 1.0);
+    EXPECT_NEAR(b, fd, 0.05 * std::fabs(fd));
+  }
+}
+
+// NaN in ctrl: MuJoCo zeroes every control for its own actuators and steps on (mjWARN_BADCTRL);
+// the rotors do the same, with no reset and a finite plugin_state.
+TEST(PluginStages, BadCtrlIsTakenAsZeroWithoutReset) {
+  auto a = MakeSim();
+  auto b = MakeSim();
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  StartHovering(*a, 1.0);
+  StartHovering(*b, 1.0);
+  // MuJoCo's warning is the expected outcome here: collect it instead of failing the test.
+  void (*const saved)(const char*) = mju_user_warning;
+  mju_user_warning = [](const char* msg) { dualhex::test::MujocoWarnings().emplace_back(msg); };
+  for (int n = 0; n < 10; ++n) {
+    for (int i = 0; i < 6; ++i) a->d->ctrl[a->v().rotor_ids[i].actuator] = 0.5;
+    a->d->ctrl[a->v().rotor_ids[2].actuator] = n % 2 ? std::nan("") : std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 6; ++i) b->d->ctrl[b->v().rotor_ids[i].actuator] = 0.0;
+    mj_step(a->m.get(), a->d.get());
+    mj_step(b->m.get(), b->d.get());
+  }
+  mju_user_warning = saved;
+  dualhex::test::MujocoWarnings().clear();
+  EXPECT_NEAR(a->d->time, 10 * a->m->opt.timestep, 1e-12);  // not reset to 0
+  for (int k = 0; k < a->m->npluginstate; ++k) ASSERT_TRUE(std::isfinite(a->d->plugin_state[k])) << k;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(a->d->act[a->v().rotor_ids[i].act_adr], b->d->act[b->v().rotor_ids[i].act_adr]) << "rotor " << i + 1;
+  EXPECT_GT(a->d->warning[mjWARN_BADCTRL].number, 0);
+}
+
+// A pure forward: before each of 200 steps, move the fuselage, mj_forward, put the state back;
+// the flight is bit for bit the plain one (internal mode, ideal and datasheet sensing).
+void CheckForwardIsPure(const ConfigOverrides& config) {
+  auto plain = MakeSim({}, config);
+  auto probed = MakeSim({}, config);
+  ASSERT_NE(plain, nullptr);
+  ASSERT_NE(probed, nullptr);
+  for (Sim* s : {plain.get(), probed.get()}) {
+    s->ref = control::ReferenceSample{};
+    s->ref->p_W = Vec3(0.1, -0.05, 1.05);
+    StartHovering(*s, 1.0);
+  }
+  const mjModel* m = probed->m.get();
+  for (int n = 0; n < 200; ++n) {
+    mj_step(plain->m.get(), plain->d.get());
+    const std::vector<double> x = FullState(m, probed->d.get());
+    probed->d->qpos[probed->v().root_qpos] += 0.3;
+    probed->d->qvel[probed->v().root_dof + 3] += 1.0;
+    mj_forward(m, probed->d.get());
+    mj_setState(m, probed->d.get(), x.data(), mjSTATE_FULLPHYSICS);
+    mj_step(m, probed->d.get());
+  }
+  EXPECT_TRUE(SameBits(FullState(plain->m.get(), plain->d.get()), FullState(m, probed->d.get())));
+  // Not vacuous: the controller flew (it moved toward the reference).
+  EXPECT_GT(plain->d->qpos[plain->v().root_qpos], 1e-4);
+}
+TEST(PluginStages, ForwardIsAPureFunctionOfTheStateIdeal) { CheckForwardIsPure({{"mode", "internal"}}); }
+TEST(PluginStages, ForwardIsAPureFunctionOfTheStateSensors) {
+  CheckForwardIsPure({{"mode", "internal"}, {"sensing", "datasheet"}});
+}
+
+// The controller ticks once per step, on the step's start state, under every integrator: after
+// step n (from t = 0) its frame loop's last tick is step n - 1's, never the next step's
+// (RK4's last stage evaluates at t + h).
+TEST(PluginStages, ControllerTicksOncePerStepUnderEveryIntegrator) {
+  for (const int integrator : {mjINT_EULER, mjINT_RK4, mjINT_IMPLICIT, mjINT_IMPLICITFAST}) {
+    auto s = MakeSim([integrator](mjModel* m) { m->opt.integrator = integrator; }, {{"mode", "internal"}});
+    ASSERT_NE(s, nullptr);
+    StartHovering(*s, 1.0);
+    for (int n = 1; n <= 5; ++n) {
+      mj_step(s->m.get(), s->d.get());
+      const control::ControllerState c = s->p->committed_controller_state(s->m.get(), s->d.get());
+      EXPECT_EQ(c.last_tick[2], n - 1) << "integrator " << integrator << ", step " << n;  // a step index
+    }
+  }
+}
+
+// Under RK4 the circle's hover holds as under Euler: the same controller, ticking on the same
+// states, so a short hover differs by far less than a millimetre.
+TEST(PluginStages, Rk4HoverStaysWithEulers) {
+  auto e = MakeSim({}, {{"mode", "internal"}});
+  auto r = MakeSim([](mjModel* m) { m->opt.integrator = mjINT_RK4; }, {{"mode", "internal"}});
+  ASSERT_NE(e, nullptr);
+  ASSERT_NE(r, nullptr);
+  for (Sim* s : {e.get(), r.get()}) {
+    s->ref = control::ReferenceSample{};
+    s->ref->p_W = Vec3(0.2, 0.0, 1.0);
+    StartHovering(*s, 1.0);
+    for (int n = 0; n < 1500; ++n) mj_step(s->m.get(), s->d.get());
+  }
+  const double dx = e->d->qpos[e->v().root_qpos] - r->d->qpos[r->v().root_qpos];
+  std::cout << "[ measured ] 1.5 s toward a 0.2 m step: Euler x " << e->d->qpos[e->v().root_qpos] << " m, RK4 x "
+            << r->d->qpos[r->v().root_qpos] << " m\n";
+  EXPECT_NEAR(e->d->qpos[e->v().root_qpos], 0.2, 0.02);
+  EXPECT_LT(std::fabs(dx), 2e-3);
+}
+
+// A keyframe-like start: act at hover speed and a reset plugin_state (nothing else set): the
+// first step primes each ESC from its speed, so the rotors hold their speed.
+TEST(PluginStages, ResetStatePrimesTheEscsFromAct) {
+  auto s = MakeSim();
+  ASSERT_NE(s, nullptr);
+  mj_resetData(s->m.get(), s->d.get());
+  SetFuselagePose(*s, Vec3(0, 0, 1.0), Eigen::Quaterniond::Identity());
+  const double w = OnCommandGrid(*s, std::sqrt(TotalMass(*s) * 9.8 / 6.0 / s->v().rotors[0].C_L));
+  for (int i = 0; i < 6; ++i) s->d->act[s->v().rotor_ids[i].act_adr] = w;
+  SetHoldingCommands(*s, {w, w, w, w, w, w});
+  for (int n = 0; n < 20; ++n) mj_step(s->m.get(), s->d.get());
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(s->d->act[s->v().rotor_ids[i].act_adr], w, 0.5) << "rotor " << i + 1;
+  EXPECT_EQ(s->p->propulsion_state(s->m.get(), s->d.get()).primed, 1.0);
+}
+
 }  // namespace

@@ -303,6 +303,16 @@ void VehiclePlugin::commands(const mjModel* m, const mjData* d, double u[6]) con
   for (int i = 0; i < 6; ++i) u[i] = s.u[i];
 }
 
+void VehiclePlugin::commands_before_actuation(const mjModel* m, const mjData* d, double u[6]) const {
+  if ((mode_ == ControlMode::kExternal || !controller_) && rotors_.command_delay_steps() == 0) {
+    // ctrl belongs to the actuator stage (a user may set it after mj_step1): with no latency the
+    // passive stage's spin-up reaction takes the command sent last step, a state.
+    for (int i = 0; i < 6; ++i) u[i] = ps_.command_history[0][i];
+    return;
+  }
+  commands(m, d, u);
+}
+
 control::ReferenceSample VehiclePlugin::reference_sample(const mjModel* m, const mjData* d) const {
   control::ReferenceSample ref;
   const auto ff = load<ReferenceFeedforward>(state(m, d) + PluginStateLayout::kFeedforward);
@@ -424,7 +434,7 @@ void VehiclePlugin::compute_passive(const mjModel* m, mjData* d) const {
   // The spin-up reaction needs dw/dt: the same solve as the actuator stage's whenever the
   // command comes from the state (internal mode, or a latency of a step or more).
   double u[kMaxRotors];
-  commands(m, d, u);
+  commands_before_actuation(m, d, u);
   rotors_.solve(d, u, run, ps_, &now_);
   rotors_.apply_reactions(m, d, run, now_, &wrenches);
   wrenches.apply(m, d);

@@ -146,6 +146,9 @@ class VehiclePlugin {
   control::ControllerState committed_controller_state(const mjModel* m, const mjData* d) const;
   // The six commands the rotors follow now (the controller's, or d->ctrl in external mode).
   void commands(const mjModel* m, const mjData* d, double u[6]) const;
+  // The same before the actuator stage, where ctrl may still change (mj_step1, then ctrl, then
+  // mj_step2): with command_latency 0 in external mode, the command sent last step.
+  void commands_before_actuation(const mjModel* m, const mjData* d, double u[6]) const;
 
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
   static constexpr bool kHasSensors = true;
