@@ -181,6 +181,20 @@
         <geom name="prop6" class="dualhex_prop_bottom" pos="-0.06 -0.1039230484541326 0.02"/>
       </body>
     </body>
+
+    <!-- Reference pose (moved by the plugin / runner through d->mocap_pos, mocap_quat), the
+         vehicle's own: attached under a prefix (MjSpec.attach), it comes along as
+         "PREFIX/reference". Ghost only: no collision, no mass, group 2, alpha 0.3. -->
+    <body name="reference" mocap="true" pos="0 0 0.31">
+      <geom name="reference_tube" type="capsule" fromto="0 0 -0.2 0 0 0.2" size="0.012"
+            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
+      <geom name="reference_top" type="cylinder" pos="0 0 0.2" size="0.17 0.002"
+            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
+      <geom name="reference_bottom" type="cylinder" pos="0 0 -0.2" size="0.17 0.002"
+            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
+      <geom name="reference_x" type="capsule" fromto="0 0 0 0.15 0 0" size="0.004"
+            contype="0" conaffinity="0" group="2" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
   </worldbody>
 
   <!-- Rotors: actuators of the plugin instance. ctrl u in [0,1] = ESC command (external

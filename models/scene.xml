@@ -1,7 +1,7 @@
 <!--
-  dualhex_scene: the dual-frame hexacopter (dualhex.xml) on a floor, with lights, cameras
-  and a mocap ghost of the reference pose. 1 ms Euler step (joint-limit figures in
-  README.md are measured at this step).
+  dualhex_scene: the dual-frame hexacopter (dualhex.xml, which brings its mocap ghost of the
+  reference pose, body "reference") on a floor, with lights and cameras. 1 ms Euler step
+  (joint-limit figures in README.md are measured at this step).
 -->
 <mujoco model="dualhex_scene">
   <include file="dualhex.xml"/>
@@ -34,18 +34,5 @@
          in dualhex.xml, mode trackcom.) -->
     <camera name="top" mode="targetbodycom" target="fuselage" pos="0 0 6"/>
     <camera name="side" mode="targetbodycom" target="fuselage" pos="0 -4 1.0"/>
-
-    <!-- Reference pose (moved by the plugin / runner through d->mocap_pos, mocap_quat).
-         Ghost only: no collision, no mass, group 2, alpha 0.3. -->
-    <body name="reference" mocap="true" pos="0 0 0.31">
-      <geom name="reference_tube" type="capsule" fromto="0 0 -0.2 0 0 0.2" size="0.012"
-            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
-      <geom name="reference_top" type="cylinder" pos="0 0 0.2" size="0.17 0.002"
-            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
-      <geom name="reference_bottom" type="cylinder" pos="0 0 -0.2" size="0.17 0.002"
-            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
-      <geom name="reference_x" type="capsule" fromto="0 0 0 0.15 0 0" size="0.004"
-            contype="0" conaffinity="0" group="2" rgba="0.9 0.2 0.2 0.3"/>
-    </body>
   </worldbody>
 </mujoco>

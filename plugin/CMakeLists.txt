@@ -4,6 +4,7 @@
 # FindMuJoCo found (never a static or second copy: MuJoCo's plugin table lives in it).
 add_library(dualhex_plugin SHARED
   src/body_wrenches.cc
+  src/instance_names.cc
   src/engine_plugin.cc
   src/plugin_config.cc
   src/plugin_sensors.cc

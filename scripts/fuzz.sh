@@ -90,6 +90,7 @@ SOURCES=(
   plugin/src/body_wrenches.cc
   plugin/src/rotor_model.cc
   plugin/src/plugin_config.cc
+  plugin/src/instance_names.cc
   controller/src/geometry.cc
   controller/src/propulsion.cc
   controller/src/propulsion_data.cc

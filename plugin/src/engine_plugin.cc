@@ -115,8 +115,8 @@ struct Glue {
       if (capability == mjPLUGIN_SENSOR) p->compute_sensors(m, d);
     }
   }
-  static int nsensordata(const mjModel* m, int, int sensor_id) {
-    if constexpr (P::kHasSensors) return P::sensor_size(m, sensor_id);
+  static int nsensordata(const mjModel* m, int instance, int sensor_id) {
+    if constexpr (P::kHasSensors) return P::sensor_size(m, instance, sensor_id);
     return 0;
   }
   static void act_dot(const mjModel* m, mjData* d, int instance) {
@@ -173,6 +173,16 @@ int find_plugin_instance(const mjModel* m, const char* plugin_name) {
   for (int i = 0; i < m->nplugin; ++i)
     if (m->plugin[i] == slot) return i;
   return -1;
+}
+
+bool is_plugin_instance(const mjModel* m, int instance, const char* plugin_name) {
+  int slot = -1;
+  return instance >= 0 && instance < m->nplugin && mjp_getPlugin(plugin_name, &slot) && m->plugin[instance] == slot;
+}
+
+int find_plugin_instance(const mjModel* m, const char* plugin_name, const char* instance_name) {
+  const int i = instance_name ? mj_name2id(m, mjOBJ_PLUGIN, instance_name) : -1;
+  return is_plugin_instance(m, i, plugin_name) ? i : -1;
 }
 
 mjPLUGIN_LIB_INIT(dualhex_plugin) { register_engine_plugins(); }

@@ -7,6 +7,7 @@
 
 #include "dualhex/controller/loop_schedule.h"
 #include "dualhex/plugin/engine_plugin.h"
+#include "dualhex/plugin/instance_names.h"
 #include "dualhex/plugin/mocap_pose.h"
 
 namespace dualhex::plugin {
@@ -31,19 +32,21 @@ std::unique_ptr<RigidMultirotor> RigidMultirotor::create(const mjModel* m, mjDat
     *error = config.where() + ": " + what;
     return nullptr;
   };
-  p->body_ = mj_name2id(m, mjOBJ_BODY, "airframe");
-  if (p->body_ < 0) return fail("body 'airframe' not found: the rigid multirotor needs it");
+  const std::string pre = instance_prefix(m, instance);  // the vehicle's attach prefix
+  p->body_ = find_in_instance(m, instance, mjOBJ_BODY, "airframe");
+  if (p->body_ < 0) return fail("body '" + pre + "airframe' not found: the rigid multirotor needs it");
   const int j = m->body_jntadr[p->body_];
   if (m->body_jntnum[p->body_] != 1 || m->jnt_type[j] != mjJNT_FREE)
-    return fail("body 'airframe' must have exactly one joint, a freejoint");
+    return fail("body '" + pre + "airframe' must have exactly one joint, a freejoint");
   p->root_qpos_ = m->jnt_qposadr[j];
   p->root_dof_ = m->jnt_dofadr[j];
   std::string why;
   if (!p->rotors_.bind(m, instance, rotor_config, 0, &why)) return fail(why);
   for (int i = 0; i < p->rotors_.count(); ++i)
     if (p->rotors_.ids(i).body != p->body_)
-      return fail("actuator 'rotor" + std::to_string(i + 1) + "': its site must be on body 'airframe'");
-  const int ref = mj_name2id(m, mjOBJ_BODY, "reference");
+      return fail("actuator '" + pre + "rotor" + std::to_string(i + 1) + "': its site must be on body '" + pre +
+                  "airframe'");
+  const int ref = find_in_instance(m, instance, mjOBJ_BODY, "reference");
   p->mocap_reference_ = ref >= 0 ? m->body_mocapid[ref] : -1;
 
   // Controller parameters from the compiled model. B is the body frame; the inertial frame

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "dualhex/controller/propulsion_data.h"
+#include "dualhex/plugin/instance_names.h"
 
 namespace dualhex::plugin {
 namespace {
@@ -112,16 +113,20 @@ bool RotorSet::bind(const mjModel* m, int instance, const RotorConfig& config, i
   if (want < 1 || want > kMaxRotors)
     return fail(error, "the instance drives " + std::to_string(owned) + " actuators; allowed: 1 to " +
                            std::to_string(kMaxRotors) + " (<actuator><plugin instance=...> named rotor1..rotorN)");
+  const std::string prefix = instance_prefix(m, instance);  // the vehicle's attach prefix
   for (int i = 0; i < want; ++i) {
-    const std::string name = "rotor" + std::to_string(i + 1);
+    const std::string rotor = "rotor" + std::to_string(i + 1);
+    const std::string name = prefix + rotor;
     const std::string where = "actuator '" + name + "'";
-    const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
-    if (a < 0) return fail(error, where + " not found: the plugin needs actuators rotor1..rotor" + std::to_string(want));
+    const int a = find_in_instance(m, instance, mjOBJ_ACTUATOR, rotor.c_str());
+    if (a < 0)
+      return fail(error, where + " not found: the plugin needs actuators " + prefix + "rotor1.." + prefix + "rotor" +
+                             std::to_string(want));
     if (m->actuator_plugin[a] != instance)
       return fail(error, where + " must be <actuator><plugin instance=\"" + plugin_instance_name(m, instance) + "\">");
     RotorIds& r = ids_[i];
     r.actuator = a;
-    r.site = mj_name2id(m, mjOBJ_SITE, name.c_str());
+    r.site = find_in_instance(m, instance, mjOBJ_SITE, rotor.c_str());
     if (r.site < 0) return fail(error, "site '" + name + "' not found: each rotor actuator acts at the site of its name");
     if (m->actuator_trntype[a] != mjTRN_SITE || m->actuator_trnid[2 * a] != r.site)
       return fail(error, where + ": site must be \"" + name + "\"");

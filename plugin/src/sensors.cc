@@ -1,5 +1,6 @@
 #include "dualhex/plugin/sensors.h"
 #include "dualhex/controller/loop_schedule.h"
+#include "dualhex/plugin/instance_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -133,24 +134,25 @@ control::EstimatorSettings estimator_settings_for(const SensorConfig& c, control
 
 // ---------------------------------------------------------------------------------------
 
-bool SensorSuite::bind(const mjModel* m, const SensorConfig& config, std::string* error) {
+bool SensorSuite::bind(const mjModel* m, const SensorConfig& config, std::string* error, int instance) {
   config_ = config;
+  const std::string pre = instance_prefix(m, instance);  // the vehicle's attach prefix
   const char* gyros[3] = {"fuselage_gyro", "top_gyro", "bottom_gyro"};
   for (int k = 0; k < 3; ++k) {
-    const int g = mj_name2id(m, mjOBJ_SENSOR, gyros[k]);
+    const int g = find_in_instance(m, instance, mjOBJ_SENSOR, gyros[k]);
     if (g < 0 || m->sensor_type[g] != mjSENS_GYRO) {
-      *error = std::string("sensor '") + gyros[k] + "': a <gyro> of that name is required in sensors mode";
+      *error = "sensor '" + pre + gyros[k] + "': a <gyro> of that name is required in sensors mode";
       return false;
     }
     gyro_adr_[k] = m->sensor_adr[g];
-    site_[k] = mj_name2id(m, mjOBJ_SITE, kImuSiteNames[k]);
+    site_[k] = find_in_instance(m, instance, mjOBJ_SITE, kImuSiteNames[k]);
     if (site_[k] < 0 || m->sensor_objid[g] != site_[k]) {
-      *error = std::string("sensor '") + gyros[k] + "': must sit on site '" + kImuSiteNames[k] + "'";
+      *error = "sensor '" + pre + gyros[k] + "': must sit on site '" + pre + kImuSiteNames[k] + "'";
       return false;
     }
   }
   uwb_site_ = site_[0];
-  const int fp = mj_name2id(m, mjOBJ_SENSOR, "fuselage_pos");
+  const int fp = find_in_instance(m, instance, mjOBJ_SENSOR, "fuselage_pos");
   if (fp >= 0 && m->sensor_type[fp] == mjSENS_FRAMEPOS) uwb_pos_adr_ = m->sensor_adr[fp];
   for (int k = 0; k < 3; ++k) {
     const ImuParams& p = config_.imu[k];
@@ -163,10 +165,10 @@ bool SensorSuite::bind(const mjModel* m, const SensorConfig& config, std::string
   for (int k = 0; k < 3; ++k) vibration_on_ = vibration_on_ || config_.imu[k].vibration.on();
   for (int i = 0; i < kSensorRotors; ++i) {
     const std::string name = "rotor" + std::to_string(i + 1);
-    const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
+    const int a = find_in_instance(m, instance, mjOBJ_ACTUATOR, name.c_str());
     if (a < 0 || m->actuator_actadr[a] < 0 || m->actuator_trntype[a] != mjTRN_SITE) {
       if (!vibration_on_) continue;
-      *error = "actuator '" + name + "': a site actuator with a rotor speed is required for the IMU vibration";
+      *error = "actuator '" + pre + name + "': a site actuator with a rotor speed is required for the IMU vibration";
       return false;
     }
     rotor_act_[i] = m->actuator_actadr[a] + m->actuator_actnum[a] - 1;

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "dualhex/plugin/instance_names.h"
+
 namespace dualhex::plugin {
 namespace {
 
@@ -36,20 +38,28 @@ struct Checker {
   }
 };
 
-int find(const mjModel* m, int type, const std::string& name) { return mj_name2id(m, type, name.c_str()); }
+// An element of the instance's vehicle: `name` under its attach prefix (instance_names.h).
+int find(const mjModel* m, int instance, int type, const std::string& name) {
+  return find_in_instance(m, instance, static_cast<mjtObj>(type), name.c_str());
+}
 
-bool read_frame(const mjModel* m, Checker& c, const std::string& prefix, int fuselage, FrameIds& f) {
-  const std::string body = prefix + "_frame";
-  f.body = find(m, mjOBJ_BODY, body);
-  if (f.body < 0) return c.fail("body '" + body + "' not found: the plugin needs bodies fuselage, top_frame, bottom_frame");
-  if (m->body_parentid[f.body] != fuselage) return c.fail("body '" + body + "' must be a child of body 'fuselage'");
-  const std::string jn[2] = {prefix + "_roll", prefix + "_pitch"};
+bool read_frame(const mjModel* m, int instance, Checker& c, const std::string& prefix, int fuselage, FrameIds& f) {
+  const std::string pre = instance_prefix(m, instance);  // the vehicle's attach prefix
+  const std::string body = pre + prefix + "_frame";
+  f.body = find(m, instance, mjOBJ_BODY, prefix + "_frame");
+  if (f.body < 0)
+    return c.fail("body '" + body + "' not found: the plugin needs bodies " + pre + "fuselage, " + pre + "top_frame, " +
+                  pre + "bottom_frame");
+  if (m->body_parentid[f.body] != fuselage)
+    return c.fail("body '" + body + "' must be a child of body '" + pre + "fuselage'");
+  const std::string local[2] = {prefix + "_roll", prefix + "_pitch"};
+  const std::string jn[2] = {pre + local[0], pre + local[1]};
   const Vec3 axes[2] = {Vec3::UnitX(), Vec3::UnitY()};
   int* ids[2] = {&f.roll_joint, &f.pitch_joint};
   if (m->body_jntnum[f.body] != 2)
     return c.fail("body '" + body + "' must have exactly two hinges, " + jn[0] + " then " + jn[1] + " (paper eq. 1)");
   for (int k = 0; k < 2; ++k) {
-    const int j = find(m, mjOBJ_JOINT, jn[k]);
+    const int j = find(m, instance, mjOBJ_JOINT, local[k]);
     if (j < 0) return c.fail("joint '" + jn[k] + "' not found in body '" + body + "'");
     if (j != m->body_jntadr[f.body] + k)
       return c.fail("joint '" + jn[k] + "' must be hinge number " + std::to_string(k + 1) + " of body '" + body +
@@ -72,26 +82,29 @@ bool read_frame(const mjModel* m, Checker& c, const std::string& prefix, int fus
 
 }  // namespace
 
-bool read_vehicle_model(const mjModel* m, const RotorSet& rotors, VehicleModel* out, std::string* error) {
+bool read_vehicle_model(const mjModel* m, const RotorSet& rotors, VehicleModel* out, std::string* error, int instance) {
   Checker c{error};
   VehicleModel v;
-  v.fuselage_body = find(m, mjOBJ_BODY, "fuselage");
-  if (v.fuselage_body < 0) return c.fail("body 'fuselage' not found: the plugin needs bodies fuselage, top_frame, bottom_frame");
+  const std::string pre = instance_prefix(m, instance);  // the vehicle's attach prefix
+  v.fuselage_body = find(m, instance, mjOBJ_BODY, "fuselage");
+  if (v.fuselage_body < 0)
+    return c.fail("body '" + pre + "fuselage' not found: the plugin needs bodies " + pre + "fuselage, " + pre +
+                  "top_frame, " + pre + "bottom_frame");
   const int root = m->body_jntadr[v.fuselage_body];
   if (m->body_jntnum[v.fuselage_body] != 1 || m->jnt_type[root] != mjJNT_FREE)
-    return c.fail("body 'fuselage' must have exactly one joint, a freejoint");
+    return c.fail("body '" + pre + "fuselage' must have exactly one joint, a freejoint");
   v.root_qpos = m->jnt_qposadr[root];
   v.root_dof = m->jnt_dofadr[root];
-  if (!read_frame(m, c, "top", v.fuselage_body, v.top)) return false;
-  if (!read_frame(m, c, "bottom", v.fuselage_body, v.bottom)) return false;
+  if (!read_frame(m, instance, c, "top", v.fuselage_body, v.top)) return false;
+  if (!read_frame(m, instance, c, "bottom", v.fuselage_body, v.bottom)) return false;
   if (rotors.count() != 6) return c.fail("the vehicle needs six rotor actuators, rotor1..rotor6");
   for (int i = 0; i < 6; ++i) {
     v.rotor_ids[i] = rotors.ids(i);
     v.rotors[i] = rotors.nominal(i);
     const bool top = i < 3;
-    const std::string name = "rotor" + std::to_string(i + 1);
+    const std::string name = pre + "rotor" + std::to_string(i + 1);
     if (rotors.ids(i).body != v.frame(VehicleModel::frame_of_rotor(i)).body)
-      return c.fail("site '" + name + "' must be in body '" + std::string(top ? "top_frame" : "bottom_frame") + "'");
+      return c.fail("site '" + name + "' must be in body '" + pre + (top ? "top_frame" : "bottom_frame") + "'");
     // Paper: top rotors counter-clockwise (reaction -C_T w^2), bottom clockwise (+C_T w^2).
     if (v.rotors[i].spin != (top ? 1.0 : -1.0))
       return c.fail("actuator '" + name + "': gear[5] = " + fmt(m->actuator_gear[6 * rotors.ids(i).actuator + 5]) +
@@ -99,7 +112,7 @@ bool read_vehicle_model(const mjModel* m, const RotorSet& rotors, VehicleModel* 
                                                              : "(0, 1] for bottom rotors (clockwise)"));
   }
   v.rotor_inertia_kgm2 = rotors.nominal(0).inertia_kgm2;
-  const int ref_body = find(m, mjOBJ_BODY, "reference");
+  const int ref_body = find(m, instance, mjOBJ_BODY, "reference");
   v.mocap_reference = ref_body >= 0 ? m->body_mocapid[ref_body] : -1;
   *out = v;
   return true;

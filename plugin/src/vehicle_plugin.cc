@@ -10,6 +10,7 @@
 #include "dualhex/plugin/ideal_measurement.h"
 #include "dualhex/plugin/sensor_fields.h"
 #include "dualhex/plugin/engine_plugin.h"
+#include "dualhex/plugin/instance_names.h"
 #include "dualhex/plugin/mocap_pose.h"
 
 namespace dualhex::plugin {
@@ -79,7 +80,8 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
   }
   p->mode_ = mode == 0 ? ControlMode::kInternal : ControlMode::kExternal;
   std::string why;
-  if (!p->rotors_.bind(m, instance, rotor_config, 6, &why) || !read_vehicle_model(m, p->rotors_, &p->vehicle_, &why)) {
+  if (!p->rotors_.bind(m, instance, rotor_config, 6, &why) ||
+      !read_vehicle_model(m, p->rotors_, &p->vehicle_, &why, instance)) {
     *error = config.where() + ": " + why;
     return nullptr;
   }
@@ -107,23 +109,51 @@ VehiclePlugin* VehiclePlugin::of(const mjModel* m, mjData* d) { return plugin_ob
 
 const VehiclePlugin* VehiclePlugin::of(const mjModel* m, const mjData* d) { return of(m, const_cast<mjData*>(d)); }
 
-int VehiclePlugin::sensor_size(const mjModel* m, int sensor_id) {
+VehiclePlugin* VehiclePlugin::of(const mjModel* m, mjData* d, int instance) {
+  return plugin_object<VehiclePlugin>(m, d, kVehiclePluginName, instance);
+}
+
+const VehiclePlugin* VehiclePlugin::of(const mjModel* m, const mjData* d, int instance) {
+  return of(m, const_cast<mjData*>(d), instance);
+}
+
+VehiclePlugin* VehiclePlugin::of(const mjModel* m, mjData* d, const std::string& instance_name) {
+  return of(m, d, find_plugin_instance(m, kVehiclePluginName, instance_name.c_str()));
+}
+
+const VehiclePlugin* VehiclePlugin::of(const mjModel* m, const mjData* d, const std::string& instance_name) {
+  return of(m, const_cast<mjData*>(d), instance_name);
+}
+
+namespace {
+// A plugin sensor by its name without the instance's attach prefix ("a/uwb_position" of
+// instance "a/dualhex" is uwb_position), or null.
+const PluginSensorInfo* plugin_sensor_of_instance(const mjModel* m, int instance, const char* name) {
+  if (!name) return nullptr;
+  const std::string prefix = instance_prefix(m, instance);
+  if (std::strncmp(name, prefix.c_str(), prefix.size()) != 0) return nullptr;
+  return plugin_sensor_by_name(name + prefix.size());
+}
+}  // namespace
+
+int VehiclePlugin::sensor_size(const mjModel* m, int instance, int sensor_id) {
   // Called by the compiler before init; an unknown name is reported by init (bind_plugin_sensors).
-  const PluginSensorInfo* info = plugin_sensor_by_name(mj_id2name(m, mjOBJ_SENSOR, sensor_id));
+  const PluginSensorInfo* info = plugin_sensor_of_instance(m, instance, mj_id2name(m, mjOBJ_SENSOR, sensor_id));
   return info ? info->dim : 1;
 }
 
 bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
-  for (int k = 0; k < 3; ++k) imu_site_[k] = mj_name2id(m, mjOBJ_SITE, kImuSiteNames[k]);
+  for (int k = 0; k < 3; ++k) imu_site_[k] = find_in_instance(m, instance_, mjOBJ_SITE, kImuSiteNames[k]);
   needs_estimate_ = false;
   n_plugin_sensors_ = 0;
   for (int i = 0; i < m->nsensor; ++i) {
     if (m->sensor_plugin[i] != instance_) continue;
     const char* name = mj_id2name(m, mjOBJ_SENSOR, i);
-    const PluginSensorInfo* info = plugin_sensor_by_name(name);
+    const PluginSensorInfo* info = plugin_sensor_of_instance(m, instance_, name);
     if (!info) {
+      const std::string pre = instance_prefix(m, instance_);
       std::string allowed;
-      for (const PluginSensorInfo& s : kPluginSensors) allowed += (allowed.empty() ? "" : ", ") + std::string(s.name);
+      for (const PluginSensorInfo& s : kPluginSensors) allowed += (allowed.empty() ? "" : ", ") + pre + s.name;
       *error = "sensor '" + std::string(name ? name : "(unnamed)") + "': unknown plugin sensor; allowed names: " + allowed;
       return false;
     }
@@ -135,7 +165,9 @@ bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
     const bool imu = info->kind <= PluginSensorKind::kBottomAccel, uwb = info->kind <= PluginSensorKind::kUwbVelocity;
     const int site = imu ? imu_site_[static_cast<int>(info->kind) / 2] : imu_site_[0];
     if ((imu || uwb) && site < 0) {
-      *error = "sensor '" + std::string(name) + "' needs its site (imu_fuselage, imu_top, imu_bottom)";
+      const std::string pre = instance_prefix(m, instance_);
+      *error = "sensor '" + std::string(name) + "' needs its site (" + pre + "imu_fuselage, " + pre + "imu_top, " + pre +
+               "imu_bottom)";
       return false;
     }
     plugin_sensors_[n_plugin_sensors_++] = BoundPluginSensor{info->kind, m->sensor_adr[i]};
@@ -236,7 +268,7 @@ bool VehiclePlugin::set_sensors(const mjModel* m, const SensorConfig& config,
                                 const control::EstimatorSettings& estimator, std::string* error) {
   sensors_enabled_ = false;
   if (config.mode == SensingMode::kIdeal) return true;
-  if (!sensors_.bind(m, config, error)) return false;
+  if (!sensors_.bind(m, config, error, instance_)) return false;
   estimator_ = control::Estimator(estimator);
   sensors_enabled_ = true;
   return true;

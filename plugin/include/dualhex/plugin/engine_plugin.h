@@ -26,4 +26,17 @@ T* plugin_object(const mjModel* m, const mjData* d, const char* plugin_name) {
   return i < 0 ? nullptr : reinterpret_cast<T*>(d->plugin_data[i]);
 }
 
+// Whether instance `instance` of m is one of the plugin named `plugin_name`.
+bool is_plugin_instance(const mjModel* m, int instance, const char* plugin_name);
+
+// The instance of that plugin named `instance_name` (its full name, attach prefix included,
+// e.g. "a/dualhex"), or -1.
+int find_plugin_instance(const mjModel* m, const char* plugin_name, const char* instance_name);
+
+// The object of instance `instance` when it is one of that plugin, else null.
+template <class T>
+T* plugin_object(const mjModel* m, const mjData* d, const char* plugin_name, int instance) {
+  return is_plugin_instance(m, instance, plugin_name) ? reinterpret_cast<T*>(d->plugin_data[instance]) : nullptr;
+}
+
 }  // namespace dualhex::plugin

@@ -177,8 +177,9 @@ class SensorSuite {
  public:
   // Resolves the MJCF sensors and sites: gyros fuselage_gyro / top_gyro / bottom_gyro on sites
   // imu_fuselage / imu_top / imu_bottom, the UWB tag at site imu_fuselage (framepos fuselage_pos
-  // if present). False and *error if missing.
-  bool bind(const mjModel* m, const SensorConfig& config, std::string* error);
+  // if present), each under the attach prefix of plugin instance `instance` (instance_names.h;
+  // -1: unprefixed names). False and *error if missing.
+  bool bind(const mjModel* m, const SensorConfig& config, std::string* error, int instance = -1);
   const SensorConfig& config() const { return config_; }
 
   // Samples whatever is due at d->time into in (fresh flags, delivered fixes). On the first

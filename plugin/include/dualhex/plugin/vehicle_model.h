@@ -28,7 +28,7 @@ struct VehicleModel {
   std::array<RotorIds, 6> rotor_ids{};
   std::array<RotorParams, 6> rotors{};  // nominal (before per-run scales)
   double rotor_inertia_kgm2 = 0.0;      // config key rotor_inertia
-  int mocap_reference = -1;             // mocap id of body "reference", or -1
+  int mocap_reference = -1;             // mocap id of body "reference" (prefixed), or -1
 
   const FrameIds& frame(int i) const { return i == 0 ? top : bottom; }
   static int frame_of_rotor(int rotor) { return rotor < 3 ? 0 : 1; }
@@ -36,8 +36,11 @@ struct VehicleModel {
 
 // Reads and validates the bodies and hinges, and places the bound rotors (1-3 on the top
 // frame, 4-6 on the bottom). On failure returns false and writes a message that names the
-// MJCF element and attribute and the allowed range; never calls mju_error.
-bool read_vehicle_model(const mjModel* m, const RotorSet& rotors, VehicleModel* out, std::string* error);
+// MJCF element and attribute and the allowed range; never calls mju_error. The elements are
+// those of plugin instance `instance`'s vehicle, under its attach prefix (instance_names.h;
+// -1: unprefixed names).
+bool read_vehicle_model(const mjModel* m, const RotorSet& rotors, VehicleModel* out, std::string* error,
+                        int instance = -1);
 
 // Nominal parameters for the controller, computed from the compiled model at zero tilt:
 // total mass, composite inertia about the composite centre of mass, pivots and rotor

@@ -73,6 +73,15 @@ class VehiclePlugin {
   // The plugin object of the first dualhex.vehicle instance in d, or null.
   static VehiclePlugin* of(const mjModel* m, mjData* d);
   static const VehiclePlugin* of(const mjModel* m, const mjData* d);
+  // Several vehicles in one model: the object of plugin instance `instance` (an id of
+  // mjOBJ_PLUGIN), or of the instance named `instance_name` with its attach prefix
+  // ("a/dualhex"); null when that instance is not a dualhex.vehicle.
+  static VehiclePlugin* of(const mjModel* m, mjData* d, int instance);
+  static const VehiclePlugin* of(const mjModel* m, const mjData* d, int instance);
+  static VehiclePlugin* of(const mjModel* m, mjData* d, const std::string& instance_name);
+  static const VehiclePlugin* of(const mjModel* m, const mjData* d, const std::string& instance_name);
+  // The plugin instance this object serves (its id in m->plugin).
+  int instance() const { return instance_; }
 
   // --- configuration (per mjData; copied by mj_copyData) ---------------------------------
   // Replaces the controller (settings, nominal vehicle) and, when `reference` is given,
@@ -128,7 +137,7 @@ class VehiclePlugin {
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
   static constexpr bool kHasSensors = true;
   static int state_size() { return PluginStateLayout::kTotal; }
-  static int sensor_size(const mjModel* m, int sensor_id);
+  static int sensor_size(const mjModel* m, int instance, int sensor_id);
   // The state of a fresh or reset mjData (the per-run rotor settings of the config).
   void reset_state(mjtNum* state) const;
   // The sensors, the estimator and the controller: the first part of the PASSIVE compute (the
