@@ -21,6 +21,13 @@ set_tests_properties(python_engine_plugin PROPERTIES
                      ENVIRONMENT "${DUALHEX_PYTHON_TEST_ENV}"
                      TIMEOUT 300
                      LABELS python)
+# Several vehicles in one model (test_multi_vehicle.py, with examples/three_vehicles.py): the
+# same environment; it reuses test_engine_plugin.py's loading and helpers.
+add_test(NAME python_multi_vehicle
+         COMMAND ${DUALHEX_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_multi_vehicle.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python_multi_vehicle PROPERTIES ENVIRONMENT "${DUALHEX_PYTHON_TEST_ENV}" TIMEOUT 300
+                     LABELS python)
 
 # The package dualhex (python/dualhex/) with this build tree's extension dualhex._core: the
 # API against dualhex-sim (test_api.py) and the paper circle example (test_example_circle.py),
