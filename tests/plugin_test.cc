@@ -1478,4 +1478,31 @@ TEST(PluginSensors, UnknownSensorNameIsRejected) {
       << error;
 }
 
+// Two vehicles attached under prefixes (MJCF <attach>, as MjSpec.attach): each instance binds
+// its own elements, and VehiclePlugin::of finds it by id or by its prefixed name.
+TEST(PluginMultiVehicle, EachInstanceFindsItsOwnVehicle) {
+  const std::string world =
+      "<mujoco><asset><model name=\"hex\" file=\"dualhex.xml\"/></asset><worldbody>"
+      "<frame pos=\"0 0 0\"><attach model=\"hex\" prefix=\"a/\"/></frame>"
+      "<frame pos=\"2 0 0\"><attach model=\"hex\" prefix=\"b/\"/></frame></worldbody></mujoco>";
+  ModelPtr m = LoadModelFromString(world, "world.xml", {{"dualhex.xml", ReadSourceFile("models/dualhex.xml")}});
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->nplugin, 2);
+  DataPtr d = MakeData(m.get());
+  plugin::VehiclePlugin* b = plugin::VehiclePlugin::of(m.get(), d.get(), "b/dualhex");
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->instance(), 1);
+  EXPECT_EQ(plugin::VehiclePlugin::of(m.get(), d.get(), 1), b);
+  EXPECT_EQ(plugin::VehiclePlugin::of(m.get(), d.get()), plugin::VehiclePlugin::of(m.get(), d.get(), 0));
+  EXPECT_NE(plugin::VehiclePlugin::of(m.get(), d.get(), 0), b);
+  EXPECT_EQ(plugin::VehiclePlugin::of(m.get(), d.get(), "dualhex"), nullptr);
+  EXPECT_EQ(plugin::VehiclePlugin::of(m.get(), d.get(), 2), nullptr);
+  EXPECT_EQ(plugin::VehiclePlugin::of(m.get(), d.get(), -1), nullptr);
+  EXPECT_EQ(b->vehicle().fuselage_body, mj_name2id(m.get(), mjOBJ_BODY, "b/fuselage"));
+  EXPECT_EQ(b->vehicle().mocap_reference, m->body_mocapid[mj_name2id(m.get(), mjOBJ_BODY, "b/reference")]);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(b->vehicle().rotor_ids[i].actuator,
+              mj_name2id(m.get(), mjOBJ_ACTUATOR, ("b/rotor" + std::to_string(i + 1)).c_str()));
+}
+
 }  // namespace
