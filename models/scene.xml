@@ -48,4 +48,24 @@
             contype="0" conaffinity="0" group="2" rgba="0.9 0.2 0.2 0.3"/>
     </body>
   </worldbody>
+
+  <!-- "hover": airborne at 1 m, level, at rest, every rotor at hover speed
+       (mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "hover"))).
+       qpos: the fuselage (the composite centre of mass at zero tilt) at (0, 0, 1), identity
+       attitude, the four frame hinges at 0; qvel 0. mpos: the reference ghost at the same
+       point, so the internal controller holds it (mpos, mquat). act: the six rotor speeds,
+       w = sqrt(m g / (6 C_L)) = sqrt(0.8 kg * 9.8 m/s^2 / (6 * 5.221570012628015e-7 N s^2))
+         = 1581.9102984462302 rad/s
+       (m: the three inertials of dualhex.xml, 0.60 + 0.10 + 0.10 kg; g: <option gravity>; C_L: the
+       config key thrust_coefficient): each rotor lifts a sixth of the weight, 1.3067 N.
+       ctrl: the ESC command that asks for that speed in external mode, u = w / omega_max
+       = 1581.9102984462302 / 2231.4446622439714 = 0.7089175569585667 (internal mode ignores ctrl).
+       A key holds no plugin_state: the plugin's own state (ESC integrators, delay lines,
+       controller) starts from its reset (plugin/README.md). Test: tests/python/test_hover_key.py. -->
+  <keyframe>
+    <key name="hover" qpos="0 0 1  1 0 0 0  0 0 0 0" qvel="0 0 0 0 0 0 0 0 0 0"
+         mpos="0 0 1" mquat="1 0 0 0"
+         act="1581.9102984462302 1581.9102984462302 1581.9102984462302 1581.9102984462302 1581.9102984462302 1581.9102984462302"
+         ctrl="0.7089175569585667 0.7089175569585667 0.7089175569585667 0.7089175569585667 0.7089175569585667 0.7089175569585667"/>
+  </keyframe>
 </mujoco>
