@@ -4,6 +4,8 @@
 #include <cstring>
 #include <string>
 
+#include <mujoco/mujoco.h>
+
 #include "dualhex/plugin/vehicle_plugin.h"
 
 namespace dualhex::plugin {
@@ -63,4 +65,10 @@ extern "C" const char* dualhex_plugin_state_names(void) {
     return t;
   }();
   return text.c_str();
+}
+
+extern "C" int dualhex_vehicle_plugin_slot(void) {
+  int slot = -1;
+  if (!mjp_getPlugin("dualhex.vehicle", &slot)) return -1;
+  return slot;
 }

@@ -6,7 +6,8 @@
 
 run() and batch() fly scenarios with the C++ runner of dualhex-sim (the extension module
 dualhex._core); Scenario loads, builds and changes them; plugin_path()/load_plugin() give the
-engine plugin to the `mujoco` bindings; models_dir() and scenarios_dir() are where the model
+engine plugin to the `mujoco` bindings; feedforward(model, data) is a vehicle's reference
+feedforward as writable numpy views into data.plugin_state; models_dir() and scenarios_dir() are where the model
 and scenario files are. With gymnasium installed, importing dualhex registers the environments
 of dualhex.envs (dualhex/Hover-v0, dualhex/Track-v0).
 
@@ -29,14 +30,16 @@ from ._paths import (build_dir, load_plugin, models_dir, plugin_path, plugin_sta
 # An editable install: the extension module lives in the build tree, not here (_paths.py).
 _paths.add_build_tree(__path__)
 
+from ._feedforward import Feedforward, feedforward, vehicle_instances  # noqa: E402
 from ._reference import AttitudeKey, Circle, FigureEight, Line, Push, Setpoint, Waypoints  # noqa: E402
 from ._run import BatchResult, RunResult, batch, gain_fields, run, trace_columns  # noqa: E402
 from ._scenario import Scenario  # noqa: E402
 
 __all__ = [
-    "AttitudeKey", "BatchResult", "Circle", "FigureEight", "Line", "Push", "RunResult", "Scenario",
-    "Setpoint", "Waypoints", "batch", "build_dir", "gain_fields", "load_plugin", "models_dir",
+    "AttitudeKey", "BatchResult", "Circle", "Feedforward", "FigureEight", "Line", "Push", "RunResult", "Scenario",
+    "Setpoint", "Waypoints", "batch", "build_dir", "feedforward", "gain_fields", "load_plugin", "models_dir",
     "plugin_path", "plugin_state_names", "plugin_state_offset", "run", "scenarios_dir", "trace_columns",
+    "vehicle_instances",
 ]
 
 

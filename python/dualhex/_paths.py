@@ -131,6 +131,8 @@ def _offsets():
         lib.dualhex_plugin_state_offset.restype = ctypes.c_int
         lib.dualhex_plugin_state_offset.argtypes = [ctypes.c_char_p]
         lib.dualhex_plugin_state_names.restype = ctypes.c_char_p
+        lib.dualhex_vehicle_plugin_slot.restype = ctypes.c_int
+        lib.dualhex_vehicle_plugin_slot.argtypes = []
         _offsets_lib = lib
     return _offsets_lib
 

@@ -19,6 +19,11 @@ int dualhex_plugin_state_offset(const char* name);
 // The known names, one per line, each with its length in doubles: "NAME SIZE\n...".
 const char* dualhex_plugin_state_names(void);
 
+// The slot of the engine plugin dualhex.vehicle in MuJoCo's plugin table (the value of
+// m->plugin[i] for an instance of it), or -1 when it is not registered. Tells its instances
+// apart from other plugins' in a model: Python's dualhex.feedforward() uses it.
+int dualhex_vehicle_plugin_slot(void);
+
 #ifdef __cplusplus
 }
 #endif
