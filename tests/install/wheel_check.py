@@ -15,14 +15,28 @@ Checks, each failing with exit 1 and the check named:
      installed file and writes trace.csv and summary.json, and its metrics equal bit for bit those
      of DUALHEX_SIM (the build tree's dualhex-sim) on SOURCE_DIR/scenarios/yaw_turn.xml: same
      sources, compiler flags and libmujoco give the same doubles (the project's reproducibility);
-  5. one libmujoco in the process (the mujoco-core package's) and the bundled plugin library.
+  5. one libmujoco in the process (the mujoco-core package's) and the bundled plugin library;
+  6. plain `import mujoco` (no dualhex in the script, warnings about plugin entry points fatal)
+     loads the plugin through the wheel's entry point (pyproject.toml, group mujoco.plugins):
+     `python -m dualhex --models` names the installed models, whose scene.xml loads, resets to its
+     "hover" key and hovers (3 s to settle, then 2 s within 1 mm of the reference);
+  7. the samples of SOURCE_DIR's README.md and plugin/README.md marked
+     <!-- run-by: tests/install/wheel_check.py ... --> run here and exit 0
+     (tests/python/test_readme_samples.py runs the others in the checkout);
+  8. `python -m mujoco.viewer --mjcf=<installed scene.xml>` under Xvfb is still running after
+     8 s with nothing on stderr that says it failed, and the viewer's own loader
+     (mujoco.viewer._file_loader, what --mjcf calls) loads that scene after `import mujoco.viewer`
+     alone (the viewer shows a load error in its window, not on stderr).
 """
 
 import importlib.metadata
 import json
 import os
+import re
+import shutil
 import subprocess
 import sys
+import time
 
 
 def fail(msg):
@@ -131,6 +145,124 @@ def check_libraries(dualhex, mujoco):
         fail(f"plugin libraries in the process: {sorted(plugins)}; expected {dualhex.plugin_path()}")
 
 
+PLAIN_MUJOCO = r"""
+import subprocess, sys
+import mujoco  # the only import: the wheel's entry point loads the plugin
+if "dualhex._mujoco_plugin" not in sys.modules:
+    sys.exit("wheel_check: `import mujoco` did not run the entry point dualhex._mujoco_plugin:load")
+models = subprocess.run([sys.executable, "-I", "-m", "dualhex", "--models"], capture_output=True, text=True,
+                        check=True).stdout.strip()
+m = mujoco.MjModel.from_xml_path(models + "/scene.xml")
+d = mujoco.MjData(m)
+mujoco.mj_resetDataKeyframe(m, d, m.key("hover").id)
+fuselage = m.body("fuselage").id
+ref = d.mocap_pos[m.body_mocapid[m.body("reference").id]].copy()
+key_err = 0.0
+for _ in range(2000):  # 2 s from the key
+    mujoco.mj_step(m, d)
+    key_err = max(key_err, float(((d.xpos[fuselage] - m.key("hover").qpos[:3]) ** 2).sum()) ** 0.5)
+for _ in range(1000):  # 3 s settled in all
+    mujoco.mj_step(m, d)
+err = 0.0
+for _ in range(2000):  # then 2 s
+    mujoco.mj_step(m, d)
+    mujoco.mj_forward(m, d)
+    err = max(err, float(((d.subtree_com[fuselage] - ref) ** 2).sum()) ** 0.5)
+print(f"wheel_check: plain `import mujoco`: {models}/scene.xml loaded; 2 s from the hover key: max "
+      f"|fuselage - key| = {key_err * 1e3:.4f} mm; after 3 s, 2 s within {err * 1e3:.4f} mm of the reference")
+sys.exit(0 if err < 1e-3 else "wheel_check: the hover from plain `import mujoco` is off by more than 1 mm")
+"""
+
+
+def check_plain_mujoco():
+    r = subprocess.run([sys.executable, "-I", "-W", "error::RuntimeWarning", "-c", PLAIN_MUJOCO],
+                       capture_output=True, text=True, timeout=120)
+    sys.stdout.write(r.stdout)
+    if r.returncode != 0:
+        fail(f"a script with only `import mujoco` (exit {r.returncode}):\n{r.stderr}")
+    return r.stdout
+
+
+RUN_BY = re.compile(r"^\s*<!--\s*run-by:\s*tests/install/wheel_check\.py\b.*-->\s*$")
+
+
+def readme_samples(source_dir):
+    """(file:line, code) of every ```python block marked run-by: tests/install/wheel_check.py."""
+    out = []
+    for rel in ("README.md", os.path.join("plugin", "README.md")):
+        with open(os.path.join(source_dir, rel)) as f:
+            lines = f.read().splitlines()
+        for i, line in enumerate(lines):
+            if not RUN_BY.match(line):
+                continue
+            j = i + 1
+            while j < len(lines) and not lines[j].strip():
+                j += 1
+            fence = re.match(r"^(\s*)```python\s*$", lines[j]) if j < len(lines) else None
+            if not fence:
+                fail(f"{rel}:{i + 1}: a run-by marker not on a ```python block")
+            indent, body, j = fence.group(1), [], j + 1
+            while j < len(lines) and lines[j].strip() != "```":
+                body.append(lines[j][len(indent):])
+                j += 1
+            out.append((f"{rel}:{i + 2}", "\n".join(body) + "\n"))
+    return out
+
+
+def check_readme_samples(source_dir):
+    samples = readme_samples(source_dir)
+    if not samples:
+        fail("no README sample is marked run-by: tests/install/wheel_check.py")
+    for where, code in samples:
+        r = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True, timeout=120)
+        if r.returncode != 0:
+            fail(f"the README sample {where} (exit {r.returncode}):\n{code}\n{r.stdout}{r.stderr}")
+        print(f"wheel_check: README sample {where} ran: {r.stdout.strip().splitlines()[-1] if r.stdout.strip() else ''}")
+
+
+def check_viewer(dualhex):
+    scene = os.path.join(dualhex.models_dir(), "scene.xml")
+    r = subprocess.run([sys.executable, "-I", "-W", "error::RuntimeWarning", "-c",
+                        "import sys, mujoco.viewer; m, d, _ = mujoco.viewer._file_loader(sys.argv[1])(); "
+                        "print(m.nu, m.nkey)", scene], capture_output=True, text=True, timeout=60)
+    if r.returncode != 0:
+        fail(f"mujoco.viewer's loader cannot load {scene}:\n{r.stderr}")
+    xvfb = shutil.which("Xvfb")
+    if xvfb is None:
+        fail("Xvfb not found (Debian's xvfb: scripts/setup.sh installs it)")
+    read, write = os.pipe()
+    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    os.close(write)
+    with os.fdopen(read) as f:
+        number = f.readline().strip()
+    if not number:
+        server.kill()
+        fail("Xvfb did not start")
+    try:
+        env = dict(os.environ, DISPLAY=f":{number}")
+        cmd = [sys.executable, "-m", "mujoco.viewer", f"--mjcf={scene}"]
+        viewer = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        seconds = 8.0
+        time.sleep(seconds)
+        alive = viewer.poll() is None
+        viewer.terminate()
+        try:
+            out, err = viewer.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            viewer.kill()
+            out, err = viewer.communicate()
+    finally:
+        server.terminate()
+        server.wait(timeout=10)
+    bad = [w for w in ("Traceback", "Error", "Failed to load mujoco plugin", "not found") if w in err]
+    if not alive or bad:
+        fail(f"`{' '.join(cmd)}` {'exited ' + str(viewer.returncode) if not alive else 'wrote ' + str(bad)} "
+             f"within {seconds} s:\n{out}{err}")
+    print(f"wheel_check: `python -m mujoco.viewer --mjcf=<installed scene.xml>` ran {seconds:.0f} s under Xvfb, "
+          f"stderr clean; its loader loads the scene (nu, nkey = {r.stdout.strip()})")
+
+
 def main():
     if len(sys.argv) != 4:
         print("usage: python -I wheel_check.py VERSION DUALHEX_SIM SOURCE_DIR", file=sys.stderr)
@@ -140,6 +272,9 @@ def main():
     check_hover(dualhex, mujoco)
     check_run(dualhex, sim, source_dir)
     check_libraries(dualhex, mujoco)
+    check_plain_mujoco()
+    check_readme_samples(source_dir)
+    check_viewer(dualhex)
     print("wheel_check: all checks passed")
 
 

@@ -5,7 +5,9 @@
 # brings its MuJoCo, mujoco-core==the version it was built against), then from a folder outside
 # the repository runs tests/install/wheel_check.py in that environment: `import dualhex, mujoco`,
 # the installed scene with the plugin `import dualhex` loaded, a 2 s hover within 1 mm after a
-# 3 s settle, and dualhex.run of an installed scenario (equal to DUALHEX_SIM's run bit for bit).
+# 3 s settle, and dualhex.run of an installed scenario (equal to DUALHEX_SIM's run bit for bit);
+# a script with only `import mujoco` (the wheel's entry point), the README samples that need the
+# wheel, and `python -m mujoco.viewer --mjcf=<installed scene.xml>` under Xvfb.
 # Exit 0 when all hold; 1 with the failing step named (its log printed).
 #
 #   tests/install/wheel_test.sh BUILD_DIR PYTHON DUALHEX_SIM
@@ -77,7 +79,8 @@ EOF
 
 # 2. A fresh environment with the wheel and its MuJoCo.
 step venv "$PY" -m venv "$T/venv"
-step pip_install "$T/venv/bin/python" -m pip install --disable-pip-version-check "$WHEEL" \
+# glfw: what `python -m mujoco.viewer` imports (wheel_check.py opens the installed scene in it).
+step pip_install "$T/venv/bin/python" -m pip install --disable-pip-version-check "$WHEEL" glfw \
   -c "$SRC/scripts/requirements.txt"
 SITE="$("$T/venv/bin/python" -c 'import sysconfig; print(sysconfig.get_path("platlib"))')"
 PKG="$SITE/dualhex"

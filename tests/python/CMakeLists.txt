@@ -60,3 +60,22 @@ foreach(module ${DUALHEX_GYM_TESTS})
   set_tests_properties(python_${module} PROPERTIES ENVIRONMENT "${DUALHEX_GYM_TEST_ENV}"
                        TIMEOUT 300 LABELS python)
 endforeach()
+
+# Issue 24: the scene's hover keyframe with the official bindings only (test_hover_key.py);
+# dualhex.feedforward, the reference feedforward as views into plugin_state (test_feedforward.py);
+# and every python/bash/sh sample of README.md and plugin/README.md, run or marked (test_readme_samples.py,
+# about 20 s; its samples fly dualhex.run, so only where the extension is built).
+add_test(NAME python_hover_key
+         COMMAND ${DUALHEX_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_hover_key.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python_hover_key PROPERTIES ENVIRONMENT "${DUALHEX_PYTHON_TEST_ENV}" TIMEOUT 120 LABELS python)
+set(DUALHEX_ISSUE24_TESTS feedforward)
+if(TARGET dualhex_core)
+  list(APPEND DUALHEX_ISSUE24_TESTS readme_samples)
+endif()
+foreach(module ${DUALHEX_ISSUE24_TESTS})
+  add_test(NAME python_${module}
+           COMMAND ${DUALHEX_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${module}.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_${module} PROPERTIES ENVIRONMENT "${DUALHEX_GYM_TEST_ENV}" TIMEOUT 300 LABELS python)
+endforeach()
