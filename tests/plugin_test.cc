@@ -1327,6 +1327,11 @@ TEST(PluginValidation, BadConfigurationsAreRejectedWithTheField) {
     for (const auto& [from, to] : c.edits) edited = Replace(edited, from, to, &ok);
     ASSERT_TRUE(ok) << "an edit did not match models/dualhex.xml";
     std::string scene = ReadSourceFile("models/scene.xml");
+    // Without the scene's keyframes: the "hover" key holds one act per rotor, and MuJoCo's
+    // compiler would reject an edit that removes one with the key's size error before the
+    // plugin's init says what is wrong (the unedited check below keeps them).
+    if (const auto k = scene.find("<keyframe>"); k != std::string::npos)
+      scene.erase(k, scene.find("</keyframe>", k) + std::string("</keyframe>").size() - k);
     for (const auto& [from, to] : c.scene_edits) scene = Replace(scene, from, to, &ok);
     ASSERT_TRUE(ok) << "a scene edit did not match models/scene.xml";
     std::string error;
