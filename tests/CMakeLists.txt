@@ -21,6 +21,8 @@ dualhex_add_test(observer_test observer_test.cc)
 set(DUALHEX_TEST_LIBS dualhex_plugin mujoco::mujoco Eigen3::Eigen)
 dualhex_add_test(model_test model_test.cc)
 dualhex_add_test(plugin_test plugin_test.cc)
+# Issue 24 item 8: the disabled-passive warning, arrow groups.
+dualhex_add_test(plugin_warnings_test plugin_warnings_test.cc)
 dualhex_add_test(body_wrenches_test body_wrenches_test.cc)
 dualhex_add_test(sensor_test sensor_test.cc)
 # Issue 15: the sensor models against their datasheet figures and MuJoCo's own sensors.

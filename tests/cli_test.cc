@@ -84,6 +84,37 @@ TEST(CliBadInput, EveryCorpusFileExitsTwoAndWritesNothing) {
   EXPECT_GE(files, 61);  // the corpus: 50 scenario files + 11 model variants
 }
 
+// A model the plugin refuses: the reason once in stderr (issue 24 item 8; MuJoCo used to
+// print it twice after "plugin->init failed"), with the file, the instance, the key and the range.
+TEST(CliBadInput, PluginReasonAppearsOnce) {
+  struct Case {
+    const char* file;
+    std::string reason;
+  };
+  const Case cases[] = {
+      {"negative_time_constant", "plugin 'dualhex.vehicle', instance 'dualhex': config key 'tau_esc' = -0.006 is out of "
+                                 "range; allowed: [0, 1] s"},
+  };
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  for (const Case& c : cases) {
+    const fs::path scenario = kSource / "tests" / "bad_inputs" / "model_scenarios" / (std::string(c.file) + ".xml");
+    const fs::path out = temp_dir("once");
+    for (const std::string& cmd : {kSim + " check " + scenario.string(),
+                                   kSim + " run " + scenario.string() + " --out " + out.string()}) {
+      const Result r = run(cmd);
+      EXPECT_EQ(r.code, 2) << cmd << "\n" << r.err;
+      EXPECT_EQ(count(r.err, c.reason), 1) << cmd << "\n" << r.err;
+      EXPECT_EQ(count(r.err, "config key '"), 1) << cmd << "\n" << r.err;
+      EXPECT_NE(r.err.find("models/" + std::string(c.file) + ".xml"), std::string::npos) << r.err;
+    }
+    fs::remove_all(out);
+  }
+}
+
 // Usage errors are bad input too (exit 2), the same way in both executables.
 TEST(CliBadInput, UsageErrorsExitTwo) {
   const std::string circle = (kSource / "scenarios" / "paper_circle.xml").string();

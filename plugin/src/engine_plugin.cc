@@ -10,6 +10,7 @@
 
 #include "dualhex/controller/settings_fields.h"
 
+#include "dualhex/plugin/plugin_config.h"
 #include "dualhex/plugin/rigid_multirotor.h"
 #include "dualhex/plugin/sensor_fields.h"
 #include "dualhex/plugin/thrust_arrows.h"
@@ -55,6 +56,29 @@ const std::vector<const char*>& vehicle_keys() {
   return keys;
 }
 
+// MuJoCo 4 skips the PASSIVE compute of every plugin when m->opt.disableflags has both
+// mjDSBL_SPRING and mjDSBL_DAMPER (engine_passive.c), and that compute is where the vehicle's
+// controller, rotor model and air forces run. One warning per flag newly set in the model,
+// per mjData (*warned: the flags already reported). Checked at init and at every compute.
+void warn_disabled_passive(const mjModel* m, int instance, int* warned) {
+  const int flags = m->opt.disableflags & (mjDSBL_SPRING | mjDSBL_DAMPER);
+  if (!(flags & ~*warned)) return;
+  *warned |= flags;
+  const mjpPlugin* plugin = mjp_getPluginAtSlot(m->plugin[instance]);
+  const std::string where = ConfigReader(m, instance, plugin && plugin->name ? plugin->name : "?").where();
+  if (flags == (mjDSBL_SPRING | mjDSBL_DAMPER)) {
+    mju_warning("%s: m->opt.disableflags has mjDSBL_SPRING and mjDSBL_DAMPER set: MuJoCo then skips the plugin's "
+                "PASSIVE compute, so the vehicle gets no forces from it (controller, rotor speeds, reaction torques "
+                "and air forces are not computed); clear either flag",
+                where.c_str());
+  } else {
+    mju_warning("%s: m->opt.disableflags has %s set: the vehicle's forces still run, but with %s also set MuJoCo "
+                "skips the plugin's PASSIVE compute and the vehicle gets no forces from it",
+                where.c_str(), flags == mjDSBL_SPRING ? "mjDSBL_SPRING" : "mjDSBL_DAMPER",
+                flags == mjDSBL_SPRING ? "mjDSBL_DAMPER" : "mjDSBL_SPRING");
+  }
+}
+
 template <class P>
 P* object(const mjData* d, int instance) {
   return reinterpret_cast<P*>(d->plugin_data[instance]);
@@ -78,6 +102,7 @@ struct Glue {
       return -1;
     }
     p->reset_state(d->plugin_state + m->plugin_stateadr[instance]);
+    warn_disabled_passive(m, instance, &p->passive_flags_warned);
     d->plugin_data[instance] = reinterpret_cast<uintptr_t>(p.release());
     return 0;
   }
@@ -98,6 +123,7 @@ struct Glue {
   // writes derived values only, advance changes the state.
   static void compute(const mjModel* m, mjData* d, int instance, int capability) {
     const P* p = object<P>(d, instance);
+    warn_disabled_passive(m, instance, &p->passive_flags_warned);  // flags set after mj_makeData
     if (capability == mjPLUGIN_PASSIVE) {
       p->compute_passive(m, d);
     } else if (capability == mjPLUGIN_ACTUATOR) {

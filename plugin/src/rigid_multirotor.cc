@@ -44,14 +44,8 @@ std::unique_ptr<RigidMultirotor> RigidMultirotor::create(const mjModel* m, mjDat
   if (!p->rotors_.bind(m, instance, rotor_config, 0, &why)) return fail(why);
   for (int i = 0; i < p->rotors_.count(); ++i)
     if (p->rotors_.ids(i).body != p->body_)
-<<<<<<< HEAD
-      return fail("actuator 'rotor" + std::to_string(i + 1) + "': its site must be on body 'airframe'");
-=======
       return fail("actuator '" + pre + "rotor" + std::to_string(i + 1) + "': its site must be on body '" + pre +
                   "airframe'");
-  const int ref = find_in_instance(m, instance, mjOBJ_BODY, "reference");
-  p->mocap_reference_ = ref >= 0 ? m->body_mocapid[ref] : -1;
->>>>>>> multi
 
   // Controller parameters from the compiled model. B is the body frame; the inertial frame
   // sits at body_ipos with orientation body_iquat.

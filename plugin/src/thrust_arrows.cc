@@ -7,8 +7,9 @@ void add_thrust_arrows(const mjModel* m, const mjData* d, const RotorSet& rotors
   const float rgba[4] = {1.0f, 0.85f, 0.1f, 1.0f};
   for (int i = 0; i < rotors.count(); ++i) {
     const RotorIds& r = rotors.ids(i);
-    const int group = m->actuator_group[r.actuator];
-    if (opt && group >= 0 && group < mjNGROUP && !opt->actuatorgroup[group]) continue;
+    // The group clamped to 0..mjNGROUP-1, as MuJoCo's own actuator decor does (engine_vis_visualize.c).
+    const int group = mjMAX(0, mjMIN(mjNGROUP - 1, m->actuator_group[r.actuator]));
+    if (opt && !opt->actuatorgroup[group]) continue;
     const double length = kThrustArrowMetresPerNewton * d->actuator_force[r.actuator];
     if (!(length > 1e-4)) continue;
     if (scn->ngeom >= scn->maxgeom) return;

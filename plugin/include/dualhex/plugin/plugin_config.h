@@ -1,7 +1,9 @@
 // Reading an engine plugin instance's <config> values (strings in the MJCF) into typed
 // settings, each checked against its allowed range. A bad value yields a message naming the
 // plugin, the instance, the key, the value and the allowed range; the plugin's init then
-// reports it with mju_warning and returns -1, so mj_loadXML fails with that message.
+// reports it as MuJoCo's error (mju_error), so mj_loadXML fails with that message, once.
+// MuJoCo compiles value="" to the same bytes as an absent key: an empty value cannot be told
+// from the default here.
 #pragma once
 
 #include <string>

@@ -58,6 +58,8 @@ class RigidMultirotor {
   const RotorSet& rotors() const { return rotors_; }
 
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
+  // The mjDSBL_SPRING / mjDSBL_DAMPER flags already warned about for this mjData (engine_plugin.cc).
+  mutable int passive_flags_warned = 0;
   static constexpr bool kHasSensors = false;
   static constexpr int kPropulsionOffset = kRotorRunStateDoubles;
   static constexpr int kControllerOffset = kPropulsionOffset + kPropulsionStateDoubles;

@@ -160,6 +160,8 @@ class VehiclePlugin {
   void commands_before_actuation(const mjModel* m, const mjData* d, double u[6]) const;
 
   // --- engine callbacks (engine_plugin.cc) -------------------------------------------------
+  // The mjDSBL_SPRING / mjDSBL_DAMPER flags already warned about for this mjData (engine_plugin.cc).
+  mutable int passive_flags_warned = 0;
   static constexpr bool kHasSensors = true;
   static int state_size() { return PluginStateLayout::kTotal; }
   static int sensor_size(const mjModel* m, int instance, int sensor_id);
