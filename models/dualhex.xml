@@ -235,5 +235,6 @@
     <plugin name="estimate_velocity" instance="dualhex"/>
     <plugin name="estimate_attitude" instance="dualhex"/>
     <plugin name="estimate_tilts" instance="dualhex"/>
+    <plugin name="controller_status" instance="dualhex"/>
   </sensor>
 </mujoco>

@@ -72,3 +72,12 @@ extern "C" int dualhex_vehicle_plugin_slot(void) {
   if (!mjp_getPlugin("dualhex.vehicle", &slot)) return -1;
   return slot;
 }
+
+extern "C" int dualhex_controller_status(const void* model, const void* data, int instance, double out[5]) {
+  const auto* m = static_cast<const mjModel*>(model);
+  const auto* d = static_cast<const mjData*>(data);
+  const dualhex::plugin::VehiclePlugin* p = dualhex::plugin::VehiclePlugin::of(m, const_cast<mjData*>(d), instance);
+  if (!p) return -1;
+  p->controller_status(m, d, out);
+  return 0;
+}

@@ -173,7 +173,7 @@ bool VehiclePlugin::bind_plugin_sensors(const mjModel* m, std::string* error) {
       return false;
     }
     plugin_sensors_[n_plugin_sensors_++] = BoundPluginSensor{info->kind, m->sensor_adr[i]};
-    needs_estimate_ |= info->kind >= PluginSensorKind::kEstimatePosition;
+    needs_estimate_ |= info->kind >= PluginSensorKind::kEstimatePosition && info->kind <= PluginSensorKind::kEstimateTilts;
   }
   return true;
 }
@@ -239,6 +239,9 @@ void VehiclePlugin::compute_sensors(const mjModel* m, mjData* d) const {
         out[0] = q.w(), out[1] = q.x(), out[2] = q.y(), out[3] = q.z();
         break;
       }
+      case PluginSensorKind::kControllerStatus:
+        controller_status(m, d, out);
+        break;
       case PluginSensorKind::kEstimateTilts: {
         const control::EstimatorState es = estimator_state(m, d);
         if (sensors_enabled_ && es.initialized != 0.0) {
@@ -254,6 +257,20 @@ void VehiclePlugin::compute_sensors(const mjModel* m, mjData* d) const {
       }
     }
   }
+}
+
+void VehiclePlugin::controller_status(const mjModel* m, const mjData* d, double out[kControllerStatusDim]) const {
+  const control::ControllerState c = controller_state(m, d);
+  out[0] = c.mixer_saturated;
+  out[1] = c.attitude_ref_clamped;
+  out[2] = c.lateral_scale;
+  out[3] = c.torque_scale;
+  const control::Measurement truth = vehicle_truth(m, d, vehicle_);
+  const control::ReferenceSample ref = reference_sample(m, d);
+  const control::Mat3 R_ref = control::rotation_from_euler_zyx(ref.euler_rad.x(), ref.euler_rad.y(), ref.euler_rad.z());
+  const bool lost = (truth.p_W - ref.p_W).norm() > kLostControlPosition_m ||
+                    control::attitude_error_B(truth.R_WB, R_ref).norm() > kLostControlAttitude_rad;
+  out[4] = lost ? 1.0 : 0.0;
 }
 
 void VehiclePlugin::set_controller(std::shared_ptr<const control::Controller> controller) {

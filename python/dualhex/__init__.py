@@ -30,14 +30,14 @@ from ._paths import (build_dir, load_plugin, models_dir, plugin_path, plugin_sta
 # An editable install: the extension module lives in the build tree, not here (_paths.py).
 _paths.add_build_tree(__path__)
 
-from ._feedforward import Feedforward, feedforward, vehicle_instances  # noqa: E402
+from ._feedforward import Feedforward, controller_status, feedforward, vehicle_instances  # noqa: E402
 from ._reference import AttitudeKey, Circle, FigureEight, Line, Push, Setpoint, Waypoints  # noqa: E402
 from ._run import BatchResult, RunResult, batch, gain_fields, run, trace_columns  # noqa: E402
 from ._scenario import Scenario  # noqa: E402
 
 __all__ = [
     "AttitudeKey", "BatchResult", "Circle", "Feedforward", "FigureEight", "Line", "Push", "RunResult", "Scenario",
-    "Setpoint", "Waypoints", "batch", "build_dir", "feedforward", "gain_fields", "load_plugin", "models_dir",
+    "Setpoint", "Waypoints", "batch", "build_dir", "controller_status", "feedforward", "gain_fields", "load_plugin", "models_dir",
     "plugin_path", "plugin_state_names", "plugin_state_offset", "run", "scenarios_dir", "trace_columns",
     "vehicle_instances",
 ]

@@ -29,6 +29,45 @@ def vehicle_instances(model):
             for i in range(model.nplugin) if model.plugin[i] == slot}
 
 
+def _instance(model, vehicle, who):
+    """(name, plugin instance id) of the dualhex.vehicle instance `vehicle` (None: the only one)."""
+    instances = vehicle_instances(model)
+    if not instances:
+        raise ValueError(f"{who}: the model has no dualhex.vehicle plugin instance")
+    if vehicle is None:
+        if len(instances) > 1:
+            raise ValueError(f"{who}: the model has {len(instances)} dualhex.vehicle instances; "
+                             f"name one: vehicle= one of {', '.join(map(repr, instances))}")
+        vehicle = next(iter(instances))
+    if vehicle not in instances:
+        raise ValueError(f"{who}: no dualhex.vehicle instance {vehicle!r}; "
+                         f"the model has {', '.join(map(repr, instances))}")
+    return vehicle, instances[vehicle]
+
+
+STATUS_FIELDS = ("saturated", "attitude_reference_clamped", "lateral_share", "torque_share", "lost_control")
+
+
+def controller_status(model, data, vehicle=None):
+    """The controller's status of the dualhex.vehicle instance `vehicle` at the last mj_forward or
+    mj_step, as the controller_status plugin sensor gives it: {"saturated": 0/1 (a rotor command at
+    its limit), "attitude_reference_clamped": 0/1 (the roll/pitch reference cut to the attitude
+    limit), "lateral_share", "torque_share" (what the allocation could give, 1: all),
+    "lost_control": 0/1 (more than 1 m or 45 deg from the reference)}. Works with or without
+    that sensor in the model."""
+    import ctypes
+
+    _, instance = _instance(model, vehicle, "dualhex.controller_status")
+    lib = _paths._offsets()
+    out = (ctypes.c_double * len(STATUS_FIELDS))()
+    fn = lib.dualhex_controller_status
+    fn.restype = ctypes.c_int
+    fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.POINTER(ctypes.c_double)]
+    if fn(model._address, data._address, instance, out) != 0:
+        raise ValueError("dualhex.controller_status: instance is not a dualhex.vehicle of this process's plugin")
+    return dict(zip(STATUS_FIELDS, list(out)))
+
+
 class Feedforward:
     """The reference feedforward of one dualhex.vehicle instance of one mjData.
 
@@ -76,18 +115,7 @@ def feedforward(model, data, vehicle=None):
     data.plugin_state. `vehicle`: the instance's name ("dualhex" in models/dualhex.xml, "a/dualhex"
     after MjSpec.attach with prefix "a/"); None when the model has exactly one. An unknown name,
     or None with several instances, raises ValueError naming the instances there are."""
-    instances = vehicle_instances(model)
-    if not instances:
-        raise ValueError("dualhex.feedforward: the model has no dualhex.vehicle plugin instance")
-    if vehicle is None:
-        if len(instances) > 1:
-            raise ValueError(f"dualhex.feedforward: the model has {len(instances)} dualhex.vehicle instances; "
-                             f"name one: vehicle= one of {', '.join(map(repr, instances))}")
-        vehicle = next(iter(instances))
-    if vehicle not in instances:
-        raise ValueError(f"dualhex.feedforward: no dualhex.vehicle instance {vehicle!r}; "
-                         f"the model has {', '.join(map(repr, instances))}")
-    instance = instances[vehicle]
+    vehicle, instance = _instance(model, vehicle, "dualhex.feedforward")
     state = data.plugin_state
     if state.shape != (model.npluginstate,):
         raise ValueError(f"dualhex.feedforward: data has {state.shape[0]} plugin_state doubles, the model "

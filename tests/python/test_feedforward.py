@@ -107,3 +107,37 @@ def test_two_vehicles():
     assert not b.array.any()
     np.testing.assert_array_equal(
         d.plugin_state[m.plugin_stateadr[a.instance] + dualhex.plugin_state_offset("feedforward.v_W"):][:3], (1, 2, 3))
+
+
+def test_controller_status_matches_the_plugin_sensor_and_flags_a_lost_vehicle(model):
+    """dualhex.controller_status is the controller_status sensor's values; it reports lost
+    control once the reference is out of reach (ghost moved 3 m away), not before."""
+    data = hover(model)
+    mujoco.mj_forward(model, data)
+    status = dualhex.controller_status(model, data)
+    assert list(status) == list(dualhex._feedforward.STATUS_FIELDS)
+    assert np.array_equal(np.array(list(status.values())), data.sensor("controller_status").data)
+    assert status["lost_control"] == 0.0 and status["saturated"] == 0.0
+    ghost = model.body("reference").mocapid[0]
+    data.mocap_pos[ghost] += (3.0, 0.0, 0.0)
+    mujoco.mj_forward(model, data)
+    assert dualhex.controller_status(model, data)["lost_control"] == 1.0
+
+
+def test_without_a_reference_body_the_vehicle_holds_its_first_pose():
+    """A model whose vehicle has no reference mocap body: it holds where it started (issue 24:
+    it used to fly to the world origin)."""
+    key = mujoco.MjModel.from_xml_path(SCENE).key("hover")
+    spec = mujoco.MjSpec.from_file(SCENE)
+    spec.delete(spec.body("reference"))
+    spec.delete(spec.key("hover"))  # its mocap pose has no body left
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    d.qpos[:], d.act[:] = key.qpos, key.act  # the hover key's airborne state, rotors at hover speed
+    d.qpos[0:2] = (0.7, -0.4)  # away from the origin
+    start = d.qpos[0:3].copy()
+    for _ in range(1000):
+        mujoco.mj_step(m, d)
+    drift = np.linalg.norm(d.qpos[0:3] - start)
+    print(f"[ measured ] without a reference body: {drift * 1e3:.3f} mm from the start after 1 s")
+    assert drift < 5e-3

@@ -21,7 +21,17 @@ enum class PluginSensorKind {
   kFuselageGyro, kFuselageAccel, kTopGyro, kTopAccel, kBottomGyro, kBottomAccel,
   kUwbPosition, kUwbVelocity,
   kEstimatePosition, kEstimateVelocity, kEstimateAttitude, kEstimateTilts,
+  kControllerStatus,
 };
+
+// controller_status, at the last control tick (0 or 1 unless said): a rotor's command at its
+// limit (mixer saturated); the roll/pitch reference clamped to the attitude limit; the share
+// of the lateral force the allocation could give (1: all of it); the share of the torque; and
+// lost control: the vehicle more than 1 m from its reference or its attitude more than 45 deg
+// from the reference's (the runner's FlightMonitor limits, taken at this instant).
+inline constexpr int kControllerStatusDim = 5;
+inline constexpr double kLostControlPosition_m = 1.0;
+inline constexpr double kLostControlAttitude_rad = 45.0 * 3.14159265358979323846 / 180.0;
 
 struct PluginSensorInfo {
   const char* name;  // the MJCF sensor's name
@@ -30,7 +40,7 @@ struct PluginSensorInfo {
   const char* unit;
 };
 
-inline constexpr std::array<PluginSensorInfo, 12> kPluginSensors = {{
+inline constexpr std::array<PluginSensorInfo, 13> kPluginSensors = {{
     {"bmi088_gyro", PluginSensorKind::kFuselageGyro, 3, "rad/s"},
     {"bmi088_accel", PluginSensorKind::kFuselageAccel, 3, "m/s^2"},
     {"top_mpu6050_gyro", PluginSensorKind::kTopGyro, 3, "rad/s"},
@@ -43,6 +53,8 @@ inline constexpr std::array<PluginSensorInfo, 12> kPluginSensors = {{
     {"estimate_velocity", PluginSensorKind::kEstimateVelocity, 3, "m/s"},
     {"estimate_attitude", PluginSensorKind::kEstimateAttitude, 4, "quaternion w x y z"},
     {"estimate_tilts", PluginSensorKind::kEstimateTilts, 4, "rad"},
+    {"controller_status", PluginSensorKind::kControllerStatus, kControllerStatusDim,
+     "saturated, attitude reference clamped, lateral share, torque share, lost control"},
 }};
 
 // The entry for a sensor name, or null.

@@ -24,6 +24,13 @@ const char* dualhex_plugin_state_names(void);
 // apart from other plugins' in a model: Python's dualhex.feedforward() uses it.
 int dualhex_vehicle_plugin_slot(void);
 
+// The controller's status of instance `instance` of (m, d) at the last evaluation, as the
+// controller_status plugin sensor gives it (plugin_sensors.h): out[0] saturated, out[1] roll/pitch
+// reference clamped, out[2] lateral share, out[3] torque share, out[4] lost control. m and d are
+// mjModel* and mjData* (void* here so that the header needs no MuJoCo). Returns 0, or -1 when
+// the instance is not a dualhex.vehicle.
+int dualhex_controller_status(const void* m, const void* d, int instance, double out[5]);
+
 #ifdef __cplusplus
 }
 #endif

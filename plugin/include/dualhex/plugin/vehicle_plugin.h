@@ -151,6 +151,8 @@ class VehiclePlugin {
   control::ControllerState controller_state(const mjModel* m, const mjData* d) const;
   SensorState sensor_state(const mjModel* m, const mjData* d) const;
   control::EstimatorState estimator_state(const mjModel* m, const mjData* d) const;
+  // The controller_status sensor's values (plugin_sensors.h), also without that sensor.
+  void controller_status(const mjModel* m, const mjData* d, double out[kControllerStatusDim]) const;
   // The committed controller state in plugin_state (the last step's tick).
   control::ControllerState committed_controller_state(const mjModel* m, const mjData* d) const;
   // The six commands the rotors follow now (the controller's, or d->ctrl in external mode).
