@@ -96,9 +96,22 @@ std::unique_ptr<Sim> MakeSim(const std::function<void(mjModel*)>& edit = {},
                              ConfigOverrides config = {{"mode", "external"}}, bool air = false) {
   if (!air) config.insert(config.begin(), kNoAir.begin(), kNoAir.end());
   auto s = std::make_unique<Sim>();
-  s->m = LoadModelFromString(ReadSourceFile("models/scene.xml"), "scene.xml", {{"dualhex.xml", VehicleXmlWith(config)}});
+  std::string scene = ReadSourceFile("models/scene.xml");
+  s->m = LoadModelFromString(scene, "scene.xml", {{"dualhex.xml", VehicleXmlWith(config)}});
   if (!s->m) return nullptr;
   if (edit) edit(s->m.get());
+  if (s->m->opt.timestep != 0.001) {
+    // The plugin sizes its delay lines when MuJoCo compiles (rotor_set.h DelayLines): compile
+    // at the edited timestep, then apply the edit again to that model.
+    const std::string from = "timestep=\"0.001\"";
+    EXPECT_NE(scene.find(from), std::string::npos);
+    char to[64];
+    std::snprintf(to, sizeof to, "timestep=\"%.17g\"", s->m->opt.timestep);
+    scene.replace(scene.find(from), from.size(), to);
+    s->m = LoadModelFromString(scene, "scene.xml", {{"dualhex.xml", VehicleXmlWith(config)}});
+    if (!s->m) return nullptr;
+    edit(s->m.get());
+  }
   s->d = MakeData(s->m.get());
   s->p = plugin::VehiclePlugin::of(s->m.get(), s->d.get());
   EXPECT_NE(s->p, nullptr);

@@ -105,7 +105,9 @@ bool same_state(const mjModel* m, const mjData* a, const mjData* b) {
 
 TEST(SensorsMode, PluginStateHoldsTheSensorsAndEstimator) {
   Flight f(sensors_on());
-  EXPECT_EQ(f.m->npluginstate, plugin::PluginStateLayout::kTotal);
+  // The fixed parts, then the delay lines' rows: 1 ms of command latency and of telemetry latency
+  // at the 1 ms step are 1 command row and 2 telemetry rows of 6 doubles.
+  EXPECT_EQ(f.m->npluginstate, plugin::PluginStateLayout::kDelayLines + 6 * (1 + 2));
 }
 
 TEST(SensorsMode, CopiedDataContinuesBitForBit) {

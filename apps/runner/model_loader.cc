@@ -1,5 +1,6 @@
 #include "runner/model_loader.h"
 
+#include <cstdio>
 #include <mutex>
 #include <sstream>
 #include <vector>
@@ -26,6 +27,22 @@ std::string one_line(const char* text) {
   return out;
 }
 
+// Parses and compiles `path` at `timestep_s`: the timestep is set in the spec before compiling,
+// because the plugin sizes its delay lines from it (rotor_set.h DelayLines). Null and the
+// compiler's message in buf on failure.
+mjModel* compile_at(const std::string& path, const mjVFS* vfs, double timestep_s, char* buf, int size) {
+  mjSpec* spec = mj_parseXML(path.c_str(), vfs, buf, size);
+  if (!spec) return nullptr;
+  struct Free {  // also when MuJoCo's error handler throws
+    mjSpec* s;
+    ~Free() { mj_deleteSpec(s); }
+  } free_spec{spec};
+  spec->option.timestep = timestep_s;
+  mjModel* m = mj_compile(spec, vfs);
+  if (!m) std::snprintf(buf, size, "%s", mjs_getError(spec));
+  return m;
+}
+
 }  // namespace
 
 mjModel* load_model(const std::string& path, double timestep_s, std::string* error,
@@ -37,7 +54,7 @@ mjModel* load_model(const std::string& path, double timestep_s, std::string* err
   try {
     std::lock_guard<std::mutex> lock(load_mutex);
     if (plugin_config.empty()) {
-      m = mj_loadXML(path.c_str(), nullptr, buf, sizeof(buf));
+      m = compile_at(path, nullptr, timestep_s, buf, sizeof(buf));
     } else {
       struct Vfs {  // freed also when MuJoCo's error handler throws
         mjVFS v;
@@ -46,7 +63,7 @@ mjModel* load_model(const std::string& path, double timestep_s, std::string* err
       } vfs;
       std::string edit_error;
       if (add_plugin_config_to_vfs(path, plugin_config, &vfs.v, &edit_error))
-        m = mj_loadXML(path.c_str(), &vfs.v, buf, sizeof(buf));
+        m = compile_at(path, &vfs.v, timestep_s, buf, sizeof(buf));
       if (!edit_error.empty()) {
         *error = edit_error;
         return nullptr;
@@ -69,13 +86,14 @@ mjModel* ModelCache::load(const std::string& path, double timestep_s, std::strin
   std::lock_guard<std::mutex> lock(mutex_);
   const mjModel* compiled = nullptr;
   for (const Entry& e : entries_)
-    if (e.path == path && e.plugin_config == plugin_config) compiled = e.model.get();
+    if (e.path == path && e.plugin_config == plugin_config && e.timestep_s == timestep_s) compiled = e.model.get();
   if (!compiled) {
     mjModel* m = load_model(path, timestep_s, error, plugin_config);
     if (!m) return nullptr;
     Entry e;
     e.path = path;
     e.plugin_config = plugin_config;
+    e.timestep_s = timestep_s;
     e.model.reset(m);
     entries_.push_back(std::move(e));
     compiled = m;
@@ -85,7 +103,6 @@ mjModel* ModelCache::load(const std::string& path, double timestep_s, std::strin
     *error = path + ": mj_copyModel failed";
     return nullptr;
   }
-  copy->opt.timestep = timestep_s;
   return copy;
 }
 

@@ -38,6 +38,7 @@ class ModelCache {
   struct Entry {
     std::string path;
     std::map<std::string, std::string> plugin_config;
+    double timestep_s = 0.0;  // compiled at it (the plugin's delay lines are sized from it)
     std::unique_ptr<mjModel, void (*)(mjModel*)> model{nullptr, mj_deleteModel};
   };
   std::mutex mutex_;

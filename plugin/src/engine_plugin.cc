@@ -86,7 +86,7 @@ P* object(const mjData* d, int instance) {
 
 template <class P>
 struct Glue {
-  static int nstate(const mjModel*, int) { return P::state_size(); }
+  static int nstate(const mjModel* m, int instance) { return P::state_size(m, instance); }
 
   static int init(const mjModel* m, mjData* d, int instance) {
     std::string error;

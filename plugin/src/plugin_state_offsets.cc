@@ -35,16 +35,16 @@ const Entry kEntries[] = {
     DUALHEX_FIELD(L::kFeedforward, ReferenceFeedforward, a_W, "feedforward.a_W"),
     DUALHEX_FIELD(L::kFeedforward, ReferenceFeedforward, w_B, "feedforward.w_B"),
     DUALHEX_FIELD(L::kFeedforward, ReferenceFeedforward, dw_B_rad_s2, "feedforward.dw_B_rad_s2"),
-    {"propulsion", L::kPropulsion, kPropulsionStateDoubles},
+    {"propulsion", L::kPropulsion, kPropulsionCoreDoubles},
+    DUALHEX_FIELD(L::kPropulsion, PropulsionState, primed, "propulsion.primed"),
     DUALHEX_FIELD(L::kPropulsion, PropulsionState, esc_integral_A, "propulsion.esc_integral_A"),
-    DUALHEX_FIELD(L::kPropulsion, PropulsionState, command_history, "propulsion.command_history"),
-    DUALHEX_FIELD(L::kPropulsion, PropulsionState, telemetry_history, "propulsion.telemetry_history"),
     DUALHEX_FIELD(L::kPropulsion, PropulsionState, battery_soc, "propulsion.battery_soc"),
     {"aero", L::kAero, L::kController - L::kAero},
     {"controller", L::kController, L::kSensor - L::kController},
     {"sensor", L::kSensor, L::kEstimator - L::kSensor},
-    {"estimator", L::kEstimator, L::kTotal - L::kEstimator},
-    {"total", 0, L::kTotal},
+    {"estimator", L::kEstimator, L::kDelayLines - L::kEstimator},
+    // The delay lines' rows follow (their number is the model's: dualhex_delay_lines).
+    {"delay_lines", L::kDelayLines, 0},
 };
 #undef DUALHEX_FIELD
 
@@ -79,5 +79,14 @@ extern "C" int dualhex_controller_status(const void* model, const void* data, in
   const dualhex::plugin::VehiclePlugin* p = dualhex::plugin::VehiclePlugin::of(m, const_cast<mjData*>(d), instance);
   if (!p) return -1;
   p->controller_status(m, d, out);
+  return 0;
+}
+
+extern "C" int dualhex_delay_lines(const void* model, int instance, int* command_rows, int* telemetry_rows) {
+  const auto* m = static_cast<const mjModel*>(model);
+  if (!m || instance < 0 || instance >= m->nplugin) return -1;
+  const dualhex::plugin::DelayLines rows = dualhex::plugin::delay_lines(m, instance);
+  if (command_rows) *command_rows = rows.command_rows;
+  if (telemetry_rows) *telemetry_rows = rows.telemetry_rows;
   return 0;
 }

@@ -89,7 +89,7 @@ void RigidMultirotor::reset_state(mjtNum* s) const {
   std::memcpy(s, &rotors_.config().run, sizeof(RotorRunState));
   PropulsionState ps;
   rotors_.reset(&ps);
-  std::memcpy(s + kPropulsionOffset, &ps, sizeof(ps));
+  store_propulsion(ps, rotors_.delay_lines(), s + kPropulsionOffset, s + kDelayLines);
   const control::RigidControllerState c;
   std::memcpy(s + kControllerOffset, &c, sizeof(c));
   tick_valid_ = false;
@@ -103,13 +103,11 @@ RotorRunState RigidMultirotor::rotor_run(const mjModel* m, const mjData* d) cons
 }
 
 PropulsionState RigidMultirotor::propulsion_state(const mjModel* m, const mjData* d) const {
-  PropulsionState ps;
-  std::memcpy(static_cast<void*>(&ps), state(m, d) + kPropulsionOffset, sizeof(ps));
-  return ps;
+  return load_propulsion(state(m, d) + kPropulsionOffset, state(m, d) + kDelayLines, rotors_.delay_lines());
 }
 
 void RigidMultirotor::set_propulsion_state(const mjModel* m, mjData* d, const PropulsionState& ps) const {
-  std::memcpy(state(m, d) + kPropulsionOffset, &ps, sizeof(ps));
+  store_propulsion(ps, rotors_.delay_lines(), state(m, d) + kPropulsionOffset, state(m, d) + kDelayLines);
 }
 
 control::RigidControllerState RigidMultirotor::controller_state(const mjModel* m, const mjData* d) const {
@@ -180,7 +178,7 @@ void RigidMultirotor::advance(const mjModel* m, mjData* d) const {
   if (tick_valid_) std::memcpy(state(m, d) + kControllerOffset, &tick_, sizeof(tick_));
   PropulsionState ps = ps_;
   rotors_.advance(m, d, rotor_run(m, d), start_now_, &ps);
-  std::memcpy(state(m, d) + kPropulsionOffset, &ps, sizeof(ps));
+  set_propulsion_state(m, d, ps);
   tick_valid_ = false;
   clock_.end_step();
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include <Eigen/Geometry>
@@ -167,6 +168,43 @@ RotorCondition RotorSet::condition(int i, const RotorRunState& run, double t) co
     }
   }
   return c;
+}
+
+DelayLines delay_lines(const mjModel* m, int instance) {
+  // The same rule as bind (lround of latency / timestep), from the raw config strings: a bad
+  // value is init's to report, so here it falls back to the default.
+  const RotorConfig defaults = default_rotor_config();
+  auto seconds = [&](const char* key, double fallback) {
+    const char* text = mj_getPluginConfig(m, instance, key);
+    if (!text || !*text) return fallback;
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    return end != text && std::isfinite(v) && v >= 0.0 ? v : fallback;
+  };
+  const double dt = m->opt.timestep > 0.0 ? m->opt.timestep : 0.002;
+  const auto steps = [&](double s) {
+    return static_cast<int>(std::clamp(std::lround(s / dt), 0L, static_cast<long>(kMaxDelaySteps)));
+  };
+  DelayLines rows;
+  rows.command_rows = std::max(steps(seconds("command_latency", defaults.command_latency_s)), 1);
+  rows.telemetry_rows = steps(seconds("telemetry_latency", defaults.telemetry_latency_s)) + 1;
+  return rows;
+}
+
+PropulsionState load_propulsion(const mjtNum* core, const mjtNum* lines, const DelayLines& rows) {
+  PropulsionState ps{};
+  std::memcpy(static_cast<void*>(&ps), core, kPropulsionCoreDoubles * sizeof(double));
+  std::memcpy(&ps.command_history[0][0], lines, rows.command_rows * kMaxRotors * sizeof(double));
+  std::memcpy(&ps.telemetry_history[0][0], lines + rows.command_rows * kMaxRotors,
+              rows.telemetry_rows * kMaxRotors * sizeof(double));
+  return ps;
+}
+
+void store_propulsion(const PropulsionState& ps, const DelayLines& rows, mjtNum* core, mjtNum* lines) {
+  std::memcpy(core, &ps, kPropulsionCoreDoubles * sizeof(double));
+  std::memcpy(lines, &ps.command_history[0][0], rows.command_rows * kMaxRotors * sizeof(double));
+  std::memcpy(lines + rows.command_rows * kMaxRotors, &ps.telemetry_history[0][0],
+              rows.telemetry_rows * kMaxRotors * sizeof(double));
 }
 
 PropulsionNow free_air_propulsion_now() {

@@ -87,6 +87,17 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
     *error = config.where() + ": " + why;
     return nullptr;
   }
+  // plugin_state was sized when MuJoCo compiled the model (nstate); the timestep flown now must
+  // not need longer delay lines than that.
+  const DelayLines rows = p->rotors_.delay_lines();
+  if (PluginStateLayout::kDelayLines + rows.doubles() > m->plugin_statenum[instance]) {
+    *error = config.where() + ": config keys 'command_latency', 'telemetry_latency' need " +
+             std::to_string(rows.command_rows) + " + " + std::to_string(rows.telemetry_rows) +
+             " delay-line rows at timestep " + std::to_string(m->opt.timestep) +
+             " s, more than the model was compiled with (its timestep then was coarser): compile it with the "
+             "timestep it flies at (MJCF <option timestep>, or MjSpec option.timestep before compile)";
+    return nullptr;
+  }
   p->aero_.configure(m, p->vehicle_, aero_config);
   if (!p->bind_plugin_sensors(m, &why)) {
     *error = config.where() + ": " + why;
@@ -294,7 +305,7 @@ void VehiclePlugin::reset_state(mjtNum* s) const {
   store(s + PluginStateLayout::kHeldPose, HeldPose{});
   PropulsionState ps;
   rotors_.reset(&ps);
-  store(s + PluginStateLayout::kPropulsion, ps);
+  store_propulsion(ps, rotors_.delay_lines(), s + PluginStateLayout::kPropulsion, s + PluginStateLayout::kDelayLines);
   AeroState as;
   aero_.reset(&as);
   store(s + PluginStateLayout::kAero, as);
@@ -319,10 +330,12 @@ void VehiclePlugin::set_feedforward(const mjModel* m, mjData* d, const Reference
   store(state(m, d) + PluginStateLayout::kFeedforward, ff);
 }
 PropulsionState VehiclePlugin::propulsion_state(const mjModel* m, const mjData* d) const {
-  return load<PropulsionState>(state(m, d) + PluginStateLayout::kPropulsion);
+  const mjtNum* s = state(m, d);
+  return load_propulsion(s + PluginStateLayout::kPropulsion, s + PluginStateLayout::kDelayLines, rotors_.delay_lines());
 }
 void VehiclePlugin::set_propulsion_state(const mjModel* m, mjData* d, const PropulsionState& ps) const {
-  store(state(m, d) + PluginStateLayout::kPropulsion, ps);
+  mjtNum* s = state(m, d);
+  store_propulsion(ps, rotors_.delay_lines(), s + PluginStateLayout::kPropulsion, s + PluginStateLayout::kDelayLines);
 }
 void VehiclePlugin::restart_wind(const mjModel* m, mjData* d) const {
   AeroState as;
@@ -514,7 +527,7 @@ void VehiclePlugin::advance(const mjModel* m, mjData* d) const {
   const RotorRunState run = rotor_run(m, d);
   PropulsionState ps = ps_;
   rotors_.advance(m, d, run, start_now_, &ps);
-  store(s + PluginStateLayout::kPropulsion, ps);
+  set_propulsion_state(m, d, ps);
   AeroState as = load<AeroState>(s + PluginStateLayout::kAero);
   aero_.advance(m, start_air_, &as);
   store(s + PluginStateLayout::kAero, as);

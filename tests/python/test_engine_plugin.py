@@ -196,7 +196,12 @@ def test_state_offsets_by_name():
     """The named offsets cover the instance's whole plugin_state and agree with each other."""
     m = load_scene()
     names = dict(line.split() for line in _OFFSETS.dualhex_plugin_state_names().decode().splitlines())
-    assert int(names["total"]) == m.plugin_statenum[0]
+    # The fixed parts end where the delay lines start; their rows close the instance's state.
+    import ctypes
+    rows = (ctypes.c_int(), ctypes.c_int())
+    _OFFSETS.dualhex_delay_lines.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p]
+    assert _OFFSETS.dualhex_delay_lines(m._address, 0, ctypes.byref(rows[0]), ctypes.byref(rows[1])) == 0
+    assert state_offset("delay_lines") + 6 * (rows[0].value + rows[1].value) == m.plugin_statenum[0]
     assert state_offset("feedforward.w_B") == FEEDFORWARD + 6
     assert _OFFSETS.dualhex_plugin_state_offset(b"no_such_part") == -1
     # A fresh mjData holds the documented defaults where the names say: scales 1, no integral.

@@ -242,4 +242,5 @@ def test_layout_is_recognised():
     run = env.task.veh.rotor_run(d)
     assert np.all(run[lay.fault_time:lay.fault_time + 6] == 1e300)
     assert np.all(run[lay.fault_scale:lay.fault_scale + 6] == 1.0)
-    assert lay.command_steps == 16 and lay.telemetry_steps == 17
+    # The delay lines close the state: 1 command row and 2 telemetry rows at 1 ms (6 doubles each).
+    assert env.task.veh.m.plugin_statenum[0] == lay.delay_lines + 6 * 3

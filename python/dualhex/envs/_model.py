@@ -28,13 +28,11 @@ class Layout:
         self.fault_time = plugin_state_offset("rotor_run.fault_time_s") - self.rotor_run
         self.fault_scale = plugin_state_offset("rotor_run.fault_thrust_scale") - self.rotor_run
         self.fault_kind = plugin_state_offset("rotor_run.fault_kind") - self.rotor_run
-        # The propulsion state: ESC integrators, then the DShot and telemetry delay lines.
+        # The propulsion state: ESC integrators (the delay lines' rows follow the fixed parts,
+        # as many as the latencies need at the timestep: dualhex_delay_lines).
         self.propulsion = plugin_state_offset("propulsion")
         self.esc_integral = plugin_state_offset("propulsion.esc_integral_A")
-        self.command_history = plugin_state_offset("propulsion.command_history")
-        self.command_steps = plugin_state_size("propulsion.command_history") // 6
-        self.telemetry_history = plugin_state_offset("propulsion.telemetry_history")
-        self.telemetry_steps = plugin_state_size("propulsion.telemetry_history") // 6
+        self.delay_lines = plugin_state_offset("delay_lines")
 
 
 PLUGIN_SENSORS = ("bmi088_gyro", "bmi088_accel", "top_mpu6050_gyro", "top_mpu6050_accel",

@@ -29,6 +29,12 @@ int dualhex_vehicle_plugin_slot(void);
 // reference clamped, out[2] lateral share, out[3] torque share, out[4] lost control. m and d are
 // mjModel* and mjData* (void* here so that the header needs no MuJoCo). Returns 0, or -1 when
 // the instance is not a dualhex.vehicle.
+// The delay lines of instance `instance` of m (an mjModel*): after the fixed parts, at
+// dualhex_plugin_state_offset("delay_lines"), *command_rows rows of DShot commands ([0] the last
+// step's) then *telemetry_rows rows of eRPM readings ([0] the present speed's), 6 doubles a row.
+// Returns 0, or -1 for a bad instance.
+int dualhex_delay_lines(const void* m, int instance, int* command_rows, int* telemetry_rows);
+
 int dualhex_controller_status(const void* m, const void* d, int instance, double out[5]);
 
 #ifdef __cplusplus

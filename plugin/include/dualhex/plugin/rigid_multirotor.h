@@ -62,8 +62,9 @@ class RigidMultirotor {
   mutable int passive_flags_warned = 0;
   static constexpr bool kHasSensors = false;
   static constexpr int kPropulsionOffset = kRotorRunStateDoubles;
-  static constexpr int kControllerOffset = kPropulsionOffset + kPropulsionStateDoubles;
-  static int state_size() { return kControllerOffset + control::kRigidControllerStateDoubles; }
+  static constexpr int kControllerOffset = kPropulsionOffset + kPropulsionCoreDoubles;
+  static constexpr int kDelayLines = kControllerOffset + control::kRigidControllerStateDoubles;  // then the rows
+  static int state_size(const mjModel* m, int instance) { return kDelayLines + delay_lines(m, instance).doubles(); }
   // The state of a fresh or reset mjData (the per-run rotor settings of the config).
   void reset_state(mjtNum* state) const;
   PropulsionState propulsion_state(const mjModel* m, const mjData* d) const;

@@ -26,7 +26,9 @@
 // faults) live in RotorRunState, the evolving ones in PropulsionState, both in plugin_state.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string>
 
 #include <mujoco/mujoco.h>
@@ -65,19 +67,38 @@ inline constexpr double kNeverS = 1e300;
 RotorRunState default_rotor_run_state();
 
 // The evolving propulsion state, stored in plugin_state (mjData): only what evolves.
+// In plugin_state the delay lines keep only the rows the latencies use (DelayLines): the core
+// (everything before command_history) is stored whole, then the used rows at the state's end.
 struct PropulsionState {
   // 0 after a reset: the next evaluation takes each spinning rotor to have run at its speed in
   // d->act (ESC integrator and delay lines in its steady state, hold_speed), so that a keyframe
   // or a hand-set act starts without a transient; advance stores the primed values and sets 1.
   double primed;
   double esc_integral_A[kMaxRotors];
-  double command_history[kMaxDelaySteps][kMaxRotors];        // DShot commands sent, [0] the last step's
-  double telemetry_history[kMaxDelaySteps + 1][kMaxRotors];  // eRPM readings, [0] of the present speed
   double battery_soc;
   double battery_charge_used_C;   // integral of the battery current (for the energy balance)
   double battery_energy_J;        // integral of v_bat i_bat
   RngState telemetry_rng;
+  double command_history[kMaxDelaySteps][kMaxRotors];        // DShot commands sent, [0] the last step's
+  double telemetry_history[kMaxDelaySteps + 1][kMaxRotors];  // eRPM readings, [0] of the present speed
 };
+// The doubles of PropulsionState stored whole (all but the delay lines).
+inline constexpr int kPropulsionCoreDoubles = static_cast<int>(offsetof(PropulsionState, command_history) / sizeof(double));
+
+// The delay lines' rows in plugin_state: command_latency / timestep of them for the DShot
+// commands (at least 1: with no latency the passive stage reads the last command sent), and
+// telemetry_latency / timestep + 1 for the eRPM readings; 6 doubles a row (one per rotor slot).
+struct DelayLines {
+  int command_rows = 1, telemetry_rows = 2;
+  int doubles() const { return kMaxRotors * (command_rows + telemetry_rows); }
+};
+// The rows instance `instance` of m needs at m->opt.timestep, from its config keys (defaults
+// where absent). MuJoCo sizes plugin_state with it when it compiles (nstate); init checks that
+// the timestep flown then still fits.
+DelayLines delay_lines(const mjModel* m, int instance);
+// A PropulsionState from plugin_state (core at `core`, delay-line rows at `lines`) and back.
+PropulsionState load_propulsion(const mjtNum* core, const mjtNum* lines, const DelayLines& rows);
+void store_propulsion(const PropulsionState& ps, const DelayLines& rows, mjtNum* core, mjtNum* lines);
 
 // This instant's propulsion, derived from the state and the command (never stored in
 // plugin_state: it lives in the plugin's per-mjData object, which mj_copyData copies).
@@ -161,6 +182,8 @@ class RotorSet {
   void advance(const mjModel* m, mjData* d, const RotorRunState& run, const PropulsionNow& start,
                PropulsionState* ps) const;
   int command_delay_steps() const { return command_delay_; }
+  // The delay-line rows these latencies use at this timestep.
+  DelayLines delay_lines() const { return DelayLines{std::max(command_delay_, 1), telemetry_delay_ + 1}; }
   // The speed the flight controller reads for rotor i (eRPM telemetry after its latency).
   double telemetry_rad_s(const PropulsionState& ps, int i) const { return ps.telemetry_history[telemetry_delay_][i]; }
   // External mode: the commands in d->ctrl as MuJoCo's actuator stage takes them: clamped to

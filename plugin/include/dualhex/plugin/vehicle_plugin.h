@@ -73,11 +73,14 @@ struct PluginStateLayout {
   static constexpr int kFeedforward = kRotorRun + kRotorRunStateDoubles;
   static constexpr int kHeldPose = kFeedforward + sizeof(ReferenceFeedforward) / sizeof(double);
   static constexpr int kPropulsion = kHeldPose + sizeof(HeldPose) / sizeof(double);
-  static constexpr int kAero = kPropulsion + kPropulsionStateDoubles;
+  static constexpr int kAero = kPropulsion + kPropulsionCoreDoubles;
   static constexpr int kController = kAero + kAeroStateDoubles;
   static constexpr int kSensor = kController + control::kControllerStateDoubles;
   static constexpr int kEstimator = kSensor + kSensorStateDoubles;
-  static constexpr int kTotal = kEstimator + control::kEstimatorStateDoubles;
+  // Then the delay lines' used rows (DelayLines, rotor_set.h): their number depends on the
+  // latencies and the timestep, so they come last and every offset above is the same in
+  // every model.
+  static constexpr int kDelayLines = kEstimator + control::kEstimatorStateDoubles;
 };
 
 class VehiclePlugin {
@@ -165,7 +168,9 @@ class VehiclePlugin {
   // The mjDSBL_SPRING / mjDSBL_DAMPER flags already warned about for this mjData (engine_plugin.cc).
   mutable int passive_flags_warned = 0;
   static constexpr bool kHasSensors = true;
-  static int state_size() { return PluginStateLayout::kTotal; }
+  static int state_size(const mjModel* m, int instance) {
+    return PluginStateLayout::kDelayLines + delay_lines(m, instance).doubles();
+  }
   static int sensor_size(const mjModel* m, int instance, int sensor_id);
   // The state of a fresh or reset mjData (the per-run rotor settings of the config).
   void reset_state(mjtNum* state) const;
