@@ -1,5 +1,6 @@
 # dualhex: simulator and controller of the dual-frame hexacopter.
-# Layers (dependencies point one way): controller (Eigen only) <- plugin (MuJoCo) <- apps.
+# Layers (dependencies point one way): physics (the plant models, Eigen only) <- controller
+# (Eigen only) <- plugin (MuJoCo) <- apps; scripts/cmake/dualhex_layers.cmake checks it.
 cmake_minimum_required(VERSION 3.16)
 # The one version number of the project: VERSION at the root (CMake, dualhex/version.h,
 # dualhex-sim --version, the package config, the Python package's metadata read it).
@@ -65,6 +66,7 @@ set(DUALHEX_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/dualhex" CACHE STRING
 set(DUALHEX_GENERATED_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated/include")
 configure_file(scripts/cmake/version.h.in "${DUALHEX_GENERATED_INCLUDE_DIR}/dualhex/version.h" @ONLY)
 
+add_subdirectory(physics)
 add_subdirectory(controller)
 add_subdirectory(plugin)
 add_subdirectory(apps)
@@ -75,6 +77,8 @@ option(DUALHEX_PYTHON_BINDINGS "Build the Python extension dualhex._core" ON)
 if(DUALHEX_PYTHON_BINDINGS AND NOT DUALHEX_SANITIZE)
   add_subdirectory(python)
 endif()
+# Neither physics/ nor controller/ links MuJoCo (fails the configure step otherwise).
+include(scripts/cmake/dualhex_layers.cmake)
 # cmake --install: models, scenarios and the CMake package (the targets install themselves).
 include(scripts/cmake/dualhex_install.cmake)
 

@@ -1,5 +1,7 @@
-# The controller library: pure C++17 on Eigen. It must never see MuJoCo: the
-# target links Eigen only, and tests/controller_boundary_test checks the headers.
+# The controller library: pure C++17 on Eigen and the plant models of physics/ (its
+# predictions reuse them: the slipstream, the rotor constants). It must never see MuJoCo: the
+# target links Eigen and dualhex_physics only, its tests (tests/CMakeLists.txt) link nothing
+# else, and scripts/cmake/dualhex_layers.cmake checks the link interface at configure time.
 add_library(dualhex_controller STATIC
   src/geometry.cc
   src/pid.cc
@@ -10,11 +12,6 @@ add_library(dualhex_controller STATIC
   src/reference.cc
   src/controller.cc
   src/estimator.cc
-  src/propulsion.cc
-  src/propulsion_data.cc
-  src/random.cc
-  src/wind.cc
-  src/aerodynamics.cc
   src/disturbance_observer.cc
   src/interference_compensation.cc
   src/digital_filter.cc
@@ -23,12 +20,13 @@ target_include_directories(dualhex_controller PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${DUALHEX_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(dualhex_controller PUBLIC Eigen3::Eigen)
+target_link_libraries(dualhex_controller PUBLIC dualhex_physics Eigen3::Eigen)
 # Eigen's fixed-size types need no alignment tricks when not vectorised across
 # structs we memcpy into mjData; keep them unaligned so a state struct is a plain bag of doubles.
 target_compile_definitions(dualhex_controller PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=0)
-# Issue 8 (efficiency): rotor power model, general allocation, rigid-multirotor controller.
-target_sources(dualhex_controller PRIVATE src/power_model.cc src/general_allocation.cc src/rigid_controller.cc)
+# Issue 8 (efficiency): general allocation, rigid-multirotor controller (the rotor power
+# model is physics/'s).
+target_sources(dualhex_controller PRIVATE src/general_allocation.cc src/rigid_controller.cc)
 # The gain table by name (scenarios, sweeps, the plugin's config keys).
 target_sources(dualhex_controller PRIVATE src/settings_fields.cc)
 

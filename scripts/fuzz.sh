@@ -75,7 +75,8 @@ done
 
 # --- build ---------------------------------------------------------------------------
 # The parser and what it calls: xml_reader, the sensor and imperfection defaults and checks
-# (plugin; sensors.cc links MuJoCo) and the controller's settings.
+# (plugin; sensors.cc links MuJoCo), the controller's settings and the plant models they use
+# (physics/).
 SOURCES=(
   tests/fuzz/scenario_fuzzer.cc
   apps/runner/scenario.cc
@@ -92,9 +93,9 @@ SOURCES=(
   plugin/src/plugin_config.cc
   plugin/src/instance_names.cc
   controller/src/geometry.cc
-  controller/src/propulsion.cc
-  controller/src/propulsion_data.cc
-  controller/src/random.cc
+  physics/src/propulsion.cc
+  physics/src/propulsion_data.cc
+  physics/src/random.cc
   controller/src/digital_filter.cc
   controller/src/settings_fields.cc
 )
@@ -102,7 +103,7 @@ SOURCES=(
 FLAGS=(-std=c++17 -g -O1 -fno-omit-frame-pointer -ffp-contract=off
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
   "-DDUALHEX_SOURCE_DIR=\"$ROOT\""
-  -I"$ROOT/apps" -I"$ROOT/plugin/include" -I"$ROOT/controller/include" -I/usr/include/eigen3 -I"$MJ_DIR/include")
+  -I"$ROOT/apps" -I"$ROOT/plugin/include" -I"$ROOT/controller/include" -I"$ROOT/physics/include" -I/usr/include/eigen3 -I"$MJ_DIR/include")
 bin="$build_dir/scenario_fuzzer"
 objs=()
 dualhex_log fuzz "building $(dualhex_pretty_dir "$build_dir")scenario_fuzzer with $CXX_FUZZ"

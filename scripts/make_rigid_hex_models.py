@@ -18,7 +18,7 @@ import math
 import os
 
 L = 0.14          # m, arm radius: motors of ~20 g at 0.14 m give Izz ~ 6*0.02*0.14^2 = 0.00235 (the paper's 0.0024)
-KAPPA = 0.014275714276855098  # m, as dualhex.xml (controller/propulsion_data.h)
+KAPPA = 0.014275714276855098  # m, as dualhex.xml (physics/propulsion_data.h)
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "models")
 
 

@@ -7,16 +7,25 @@ function(dualhex_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# The controller's tests see Eigen and the controller only: if a controller header ever
-# includes MuJoCo, this target stops compiling (the include path is not there).
+# The plant models' tests see Eigen and physics/ only: if a physics header ever includes
+# MuJoCo or the controller, these targets stop compiling (the include paths are not there).
+set(DUALHEX_TEST_LIBS dualhex_physics)
+dualhex_add_test(wind_test wind_test.cc)
+dualhex_add_test(aero_fast_path_test aero_fast_path_test.cc)
+
+# The controller's tests see Eigen, physics/ and the controller only: if a controller header
+# ever includes MuJoCo, this target stops compiling (the include path is not there).
 set(DUALHEX_TEST_LIBS dualhex_controller)
 dualhex_add_test(controller_test controller_test.cc)
 dualhex_add_test(estimator_test estimator_test.cc)
 dualhex_add_test(controller_alloc_test controller_alloc_test.cc)
-dualhex_add_test(wind_test wind_test.cc)
 dualhex_add_test(aerodynamics_test aerodynamics_test.cc)
-dualhex_add_test(aero_fast_path_test aero_fast_path_test.cc)
 dualhex_add_test(observer_test observer_test.cc)
+
+# Issue 24 item 9: no MuJoCo include anywhere in physics/ or controller/, and physics/ includes
+# nothing of the layers above it (the link interface: scripts/cmake/dualhex_layers.cmake).
+add_test(NAME layer_boundary_check
+         COMMAND ${CMAKE_COMMAND} -DROOT=${DUALHEX_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_boundary_check.cmake)
 
 set(DUALHEX_TEST_LIBS dualhex_plugin mujoco::mujoco Eigen3::Eigen)
 dualhex_add_test(model_test model_test.cc)

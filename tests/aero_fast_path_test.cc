@@ -6,7 +6,7 @@
 // operations, so any difference is a bug, not rounding. The one exception is the inflow
 // solution, Newton's method against the definition's bisection, which agrees to rounding (its
 // test states the tolerance).
-#include "dualhex/controller/aerodynamics.h"
+#include "dualhex/physics/aerodynamics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,10 +20,10 @@
 
 #include <gtest/gtest.h>
 
-#include "dualhex/controller/geometry.h"
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
+#include "dualhex/physics/types.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 namespace {
 
 const double kR = 0.5 * propulsion_data().prop.diameter_m;  // the tabulated radius
@@ -231,4 +231,4 @@ TEST(AeroFastPath, FarWakeInterferenceIsTheTwoArgumentForm) {
 }
 
 }  // namespace
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -1,5 +1,5 @@
-// Known answers for the pure rotor / airframe aerodynamics of controller/aerodynamics.h.
-#include "dualhex/controller/aerodynamics.h"
+// Known answers for the pure rotor / airframe aerodynamics of physics/aerodynamics.h.
+#include "dualhex/physics/aerodynamics.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "dualhex/controller/geometry.h"
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -151,7 +151,7 @@ TEST(Aerodynamics, InflowThrustFactor) {
 // with its pivot at (0, 0, -0.2). Returns the crossing of rotor `top_r`'s wake with the bottom
 // plane, hovering in still air.
 WakeCrossing top_wake_at_bottom(const Vec2& top_r, double pitch_rad, double roll_rad = 0.0) {
-  const Mat3 R = frame_rotation(roll_rad, pitch_rad);
+  const Mat3 R = control::frame_rotation(roll_rad, pitch_rad);
   const Vec3 pivot(0.0, 0.0, 0.2);
   const Vec3 pos = pivot + R * Vec3(top_r.x(), top_r.y(), 0.0);
   const Vec3 axis = R * Vec3::UnitZ();
@@ -337,4 +337,4 @@ TEST(Aerodynamics, AirframeDragAreas) {
 }
 
 }  // namespace
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -18,8 +18,8 @@
 #include <string>
 
 #include "dualhex/controller/general_allocation.h"
-#include "dualhex/controller/power_model.h"
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/power_model.h"
+#include "dualhex/physics/propulsion_data.h"
 #include "efficiency_run.h"
 #include "rigid_simulation.h"
 #include "propulsion_config_check.h"
@@ -35,7 +35,7 @@ using control::Vec6;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kL = 0.14;       // m, arm radius of models/fixed_tilt_hex_*.xml
-const double kKappa = control::propulsion_data().kappa_m();  // m, D C_P / (2 pi C_T) = 0.01428
+const double kKappa = physics::propulsion_data().kappa_m();  // m, D C_P / (2 pi C_T) = 0.01428
 constexpr double kMg = 0.8 * 9.8; // N
 
 std::string Src(const std::string& rel) { return std::string(DUALHEX_SOURCE_DIR) + "/" + rel; }
@@ -64,7 +64,7 @@ void ExpectNear(const Vec6& a, const Vec6& b, double tol, const std::string& wha
 // at 10 V): w = sqrt(T / C_L), Q = kappa T, K_t i = Q + tau_loss, v = w / K_v + R i, and the
 // electrical power v i equals Q w + i^2 R + tau_loss w exactly (1e-9: rounding only).
 TEST(PowerModel, HoverPowerFromTheDataSetByHand) {
-  const control::PowerModel pm;
+  const physics::PowerModel pm;
   const double T = kMg / 6.0;  // 1.306667 N
   const double D = 4.20 * 0.0254, rho = 1.225, CT = pm.prop.C_T, CP = pm.prop.C_P;
   EXPECT_NEAR(CT, 0.1299, 5e-5);
@@ -74,30 +74,30 @@ TEST(PowerModel, HoverPowerFromTheDataSetByHand) {
   const double w = std::sqrt(T / C_L), Q = kappa * T;
   const double w0 = Kv * (10.0 - R * 1.0), tau_loss = Kt * 1.0 * w / w0;
   const double i = (Q + tau_loss) / Kt, v = w / Kv + R * i;
-  const control::RotorOperatingPoint op = control::rotor_operating_point(pm, T);
+  const physics::RotorOperatingPoint op = physics::rotor_operating_point(pm, T);
   EXPECT_NEAR(op.omega_rad_s, w, 1e-9);
   EXPECT_NEAR(op.current_A, i, 1e-12);
-  EXPECT_NEAR(control::rotor_shaft_power_W(pm, T), Q * w, 1e-9);
-  EXPECT_NEAR(control::rotor_electrical_power_W(pm, T), v * i, 1e-9);
-  EXPECT_NEAR(control::rotor_electrical_power_W(pm, T), Q * w + i * i * R + tau_loss * w, 1e-9);
+  EXPECT_NEAR(physics::rotor_shaft_power_W(pm, T), Q * w, 1e-9);
+  EXPECT_NEAR(physics::rotor_electrical_power_W(pm, T), v * i, 1e-9);
+  EXPECT_NEAR(physics::rotor_electrical_power_W(pm, T), Q * w + i * i * R + tau_loss * w, 1e-9);
   // The figures docs/efficiency.md quotes: 29.51 W shaft, 34.68 W electrical, 208.05 W total.
   EXPECT_NEAR(Q * w, 29.51, 0.005);
   EXPECT_NEAR(v * i, 34.68, 0.005);
   const double f[6] = {T, T, T, T, T, T};
-  EXPECT_NEAR(control::electrical_power_W(pm, f, 6), 6 * v * i, 1e-9);
-  EXPECT_NEAR(control::electrical_power_W(pm, f, 6), 208.05, 0.005);
+  EXPECT_NEAR(physics::electrical_power_W(pm, f, 6), 6 * v * i, 1e-9);
+  EXPECT_NEAR(physics::electrical_power_W(pm, f, 6), 208.05, 0.005);
   // Derived: FM = T^1.5 / sqrt(2 rho A) / (Q w) = sqrt(2 / pi) C_T^1.5 / C_P for any thrust
   // (0.342); eta_motor = Q w / (v i) (0.851 at hover).
   const double A = kPi * D * D / 4;
-  EXPECT_NEAR(control::figure_of_merit(pm, T), std::pow(T, 1.5) / std::sqrt(2 * rho * A) / (Q * w), 1e-12);
-  EXPECT_NEAR(control::figure_of_merit(pm, 0.3), std::sqrt(2 / kPi) * std::pow(CT, 1.5) / CP, 1e-12);
-  EXPECT_NEAR(control::figure_of_merit(pm, T), 0.342, 0.0005);
-  EXPECT_NEAR(control::motor_efficiency(pm, T), Q * w / (v * i), 1e-12);
-  EXPECT_NEAR(control::motor_efficiency(pm, T), 0.851, 0.0005);
-  EXPECT_EQ(control::rotor_shaft_power_W(pm, -1.0), 0.0);
-  EXPECT_EQ(control::rotor_electrical_power_W(pm, 0.0), 0.0);
+  EXPECT_NEAR(physics::figure_of_merit(pm, T), std::pow(T, 1.5) / std::sqrt(2 * rho * A) / (Q * w), 1e-12);
+  EXPECT_NEAR(physics::figure_of_merit(pm, 0.3), std::sqrt(2 / kPi) * std::pow(CT, 1.5) / CP, 1e-12);
+  EXPECT_NEAR(physics::figure_of_merit(pm, T), 0.342, 0.0005);
+  EXPECT_NEAR(physics::motor_efficiency(pm, T), Q * w / (v * i), 1e-12);
+  EXPECT_NEAR(physics::motor_efficiency(pm, T), 0.851, 0.0005);
+  EXPECT_EQ(physics::rotor_shaft_power_W(pm, -1.0), 0.0);
+  EXPECT_EQ(physics::rotor_electrical_power_W(pm, 0.0), 0.0);
   // Shaft power alone still scales as T^1.5 (kappa T sqrt(T / C_L)).
-  EXPECT_NEAR(control::rotor_shaft_power_W(pm, 1.2 * T) / control::rotor_shaft_power_W(pm, T), std::pow(1.2, 1.5), 1e-12);
+  EXPECT_NEAR(physics::rotor_shaft_power_W(pm, 1.2 * T) / physics::rotor_shaft_power_W(pm, T), std::pow(1.2, 1.5), 1e-12);
 }
 
 // Endurance: soc 1 to 0.2 of the 3S 1300 mAh pack, less the pack's R_b I^2 at the mean
@@ -106,27 +106,27 @@ TEST(PowerModel, HoverPowerFromTheDataSetByHand) {
 // v_t = (v_oc + sqrt(v_oc^2 - 4 R_b P)) / 2: the constant-current approximation is within
 // 0.01 % (v_t is nearly linear in v_oc; measured 0.0013 % at hover).
 TEST(PowerModel, EnduranceFromTheBatteryModel) {
-  const control::PowerModel pm;
-  const control::BatteryConstants& b = pm.battery;
+  const physics::PowerModel pm;
+  const physics::BatteryConstants& b = pm.battery;
   EXPECT_EQ(b.cells, 3);
   EXPECT_NEAR(b.resistance_ohm, 3 * 0.00334, 1e-15);
   EXPECT_NEAR(pm.usable_fraction(), 0.8, 1e-15);
-  EXPECT_NEAR(pm.open_circuit_energy_J(), control::battery_energy_J(b, 1.0, 0.2), 1e-9);
+  EXPECT_NEAR(pm.open_circuit_energy_J(), physics::battery_energy_J(b, 1.0, 0.2), 1e-9);
   const double P = 208.05;
   const double v = pm.mean_terminal_V(P), I = P / v;
   EXPECT_NEAR(v, pm.mean_open_circuit_V() - b.resistance_ohm * I, 1e-9);  // v = v_oc - R_b I
   EXPECT_NEAR(pm.internal_loss_W(P), b.resistance_ohm * I * I, 1e-12);
-  EXPECT_NEAR(pm.usable_energy_J(P), pm.open_circuit_energy_J() - b.resistance_ohm * I * I * control::endurance_s(pm, P), 1e-6);
-  EXPECT_NEAR(control::endurance_s(pm, P), 1.3 * 3600 * 0.8 / I, 1e-9);
+  EXPECT_NEAR(pm.usable_energy_J(P), pm.open_circuit_energy_J() - b.resistance_ohm * I * I * physics::endurance_s(pm, P), 1e-6);
+  EXPECT_NEAR(physics::endurance_s(pm, P), 1.3 * 3600 * 0.8 / I, 1e-9);
   double exact = 0.0;
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
     const double soc = 1.0 - 0.8 * (k + 0.5) / n;
-    exact += 1.3 * 3600 * 0.8 / n * control::battery_terminal_V(b, soc, P) / P;
+    exact += 1.3 * 3600 * 0.8 / n * physics::battery_terminal_V(b, soc, P) / P;
   }
-  EXPECT_NEAR(control::endurance_s(pm, P) / exact, 1.0, 1e-4) << "model " << control::endurance_s(pm, P) << " s, exact " << exact << " s";
-  EXPECT_NEAR(control::endurance_s(pm, P), 205.4, 0.05);  // s: the hover figure docs/efficiency.md quotes
-  EXPECT_EQ(control::endurance_s(pm, 0.0), 0.0);
+  EXPECT_NEAR(physics::endurance_s(pm, P) / exact, 1.0, 1e-4) << "model " << physics::endurance_s(pm, P) << " s, exact " << exact << " s";
+  EXPECT_NEAR(physics::endurance_s(pm, P), 205.4, 0.05);  // s: the hover figure docs/efficiency.md quotes
+  EXPECT_EQ(physics::endurance_s(pm, 0.0), 0.0);
 }
 
 // Effectiveness columns by hand, alpha = 30 deg (s = sin, c = cos):
@@ -258,12 +258,12 @@ TEST(EfficiencyHover, ThrustSumsPowerRatioAndSimulatedPower) {
   runner::Scenario sc;
   std::string error;
   ASSERT_TRUE(runner::load_scenario(Src("scenarios/efficiency/hover.xml"), &sc, &error)) << error;
-  const control::PowerModel pm;
+  const physics::PowerModel pm;
   efficiency::FlightEnergy dual;
   ASSERT_TRUE(efficiency::fly(sc, efficiency::vehicles()[0], pm, DUALHEX_SOURCE_DIR, &dual, &error)) << error;
   ASSERT_FALSE(dual.diverged) << dual.divergence;
   EXPECT_NEAR(dual.thrust_ratio, 1.0, 0.005);
-  const double P_h = control::rotor_electrical_power_W(pm, kMg / 6.0);
+  const double P_h = physics::rotor_electrical_power_W(pm, kMg / 6.0);
   EXPECT_NEAR(dual.mean_power_W / dual.model_power_W, 1.0, 0.01)
       << "simulated " << dual.mean_power_W << " W, model " << dual.model_power_W << " W";
   EXPECT_NEAR(dual.model_power_W / (6 * P_h), 1.0, 0.005) << dual.model_power_W << " W, 6 P(m g / 6) " << 6 * P_h;
@@ -283,7 +283,7 @@ TEST(EfficiencyHover, ThrustSumsPowerRatioAndSimulatedPower) {
     const double c = std::cos(v.cant_deg * kPi / 180.0);
     EXPECT_NEAR(r.thrust_ratio * c, 1.0, 0.005) << v.id << ": thrust/mg " << r.thrust_ratio << ", 1/cos " << 1.0 / c;
     const double ratio = r.mean_power_W / dual.mean_power_W;
-    const double want = control::rotor_electrical_power_W(pm, kMg / (6.0 * c)) / P_h;
+    const double want = physics::rotor_electrical_power_W(pm, kMg / (6.0 * c)) / P_h;
     EXPECT_NEAR(ratio / want, 1.0, 0.005) << v.id << ": power ratio " << ratio << ", model at equal thrusts " << want;
   }
 }

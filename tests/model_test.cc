@@ -33,7 +33,7 @@ using Vec3 = Eigen::Vector3d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kD = 0.12;               // rotor arm length, m (DESIGN.md)
-const double kPropDiameter = dualhex::control::propulsion_data().prop.diameter_m;  // APC 4.2x4, 0.10668 m
+const double kPropDiameter = dualhex::physics::propulsion_data().prop.diameter_m;  // APC 4.2x4, 0.10668 m
 constexpr double kFmax = 2.6;             // N per rotor at w_max
 constexpr double kLimitDeg = 20.0;        // hinge range +/- 20 deg
 // Centre-of-mass height of the vehicle standing on the floor (feet centres 0.30 m below
@@ -264,13 +264,13 @@ TEST(DualhexModel, RotorActuators) {
       EXPECT_GT(gear[5], 0.0) << name << ": bottom rotors CW, torque +kappa f";
     }
     // kappa of the data set (16 digits in the MJCF: 1e-15 relative).
-    EXPECT_NEAR(std::abs(gear[5]), dualhex::control::propulsion_data().kappa_m(), 1e-15) << name;
+    EXPECT_NEAR(std::abs(gear[5]), dualhex::physics::propulsion_data().kappa_m(), 1e-15) << name;
     EXPECT_TRUE(m->actuator_ctrllimited[i]);
     EXPECT_EQ(m->actuator_ctrlrange[2 * i], 0.0);
     EXPECT_EQ(m->actuator_ctrlrange[2 * i + 1], 1.0);
   }
   // The propulsion constants are the plugin instance's config (plugin/README.md), each the
-  // data set's (controller/propulsion_data.h): the MJCF cannot drift from its source.
+  // data set's (physics/propulsion_data.h): the MJCF cannot drift from its source.
   ASSERT_EQ(m->nplugin, 1);
   dualhex::test::ExpectPropulsionConfigIsTheDataSet(m.get(), 0);
   EXPECT_STREQ(mj_getPluginConfig(m.get(), 0, "mode"), "internal");

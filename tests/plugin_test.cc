@@ -25,9 +25,9 @@
 
 #include "dualhex/controller/controller.h"
 #include "dualhex/controller/geometry.h"
-#include "dualhex/controller/aerodynamics.h"
-#include "dualhex/controller/propulsion_data.h"
-#include "dualhex/controller/wind.h"
+#include "dualhex/physics/aerodynamics.h"
+#include "dualhex/physics/propulsion_data.h"
+#include "dualhex/physics/wind.h"
 #include "dualhex/controller/reference.h"
 #include "dualhex/plugin/rotor_model.h"
 #include "dualhex/plugin/vehicle_model.h"
@@ -37,6 +37,7 @@
 namespace {
 
 namespace control = dualhex::control;
+namespace physics = dualhex::physics;
 namespace plugin = dualhex::plugin;
 using dualhex::test::DataPtr;
 using dualhex::test::ExpectNoWarnings;
@@ -295,7 +296,7 @@ TEST(PluginWrench, ActuatorWrenchEqualsCompositeRotorWrench) {
   const Vec3 F_t(0, 0, f[0] + f[1] + f[2]), F_b(0, 0, f[3] + f[4] + f[5]);
   const Vec3 body = control::body_moment_paper_B(params, F_t, F_b);
   EXPECT_LE((ToVec3(s->d->qfrc_actuator + s->v().root_dof + 3) - body).norm(), 1e-12);
-  EXPECT_NEAR(body.z(), control::propulsion_data().kappa_m() * (F_b.z() - F_t.z()), 1e-15);
+  EXPECT_NEAR(body.z(), physics::propulsion_data().kappa_m() * (F_b.z() - F_t.z()), 1e-15);
   ExpectNoWarnings(s->d.get());
 }
 
@@ -395,7 +396,7 @@ TEST(PluginDynamics, Signs) {
   // Magnitude: the whole vehicle turns as one body about z (no yaw freedom in the hinges):
   // kappa (T_b - T_t) / Izz. 1e-6 relative (solver).
   const double dT = 3 * C_L * ((wm) * (wm) - (wp) * (wp));
-  const double kappa = control::propulsion_data().kappa_m();
+  const double kappa = physics::propulsion_data().kappa_m();
   EXPECT_NEAR(yaw_acc, kappa * dT / 0.0024, 1e-6 * std::fabs(kappa * dT / 0.0024));
   // (b) Positive top pitch (+5 deg) tilts the top thrust axis toward +x (n = (sin th, ...)):
   // the CoM accelerates toward +x, by T_t sin(5 deg) / m (1e-6 relative, solver).
@@ -469,7 +470,7 @@ TEST(PluginRotor, OpenLoopMotorFollowsTheClosedFormTorqueModel) {
                    {{"mode", "external"}, {"tau_esc", "0"}, {"battery_resistance", "0"}, {"command_latency", "0"}});
   ASSERT_NE(s, nullptr);
   const RotorTerms k = Terms(*s);
-  const double v_oc = control::battery_open_circuit_V(s->p->rotors().config().battery, 1.0);
+  const double v_oc = physics::battery_open_circuit_V(s->p->rotors().config().battery, 1.0);
   const double u = 0.535, w0 = 1500.0;  // a 1500 -> ~1600 rad/s step; 15 A at its start (below the 45 A limit)
   const double v = plugin::dshot_command(u) * v_oc;
   const double c0 = k.K_t * v / k.R, c1 = k.K_t / (k.K_v * k.R) + k.b;
@@ -595,9 +596,9 @@ std::unique_ptr<Sim> WeightlessAtSpeed(double w) {
 }
 
 // Hover: the battery's terminal voltage is v_oc(soc) - R_b i (the sag at a known load), and
-// the load is what the data set's steady rotors draw (control::rotor_operating_point).
+// the load is what the data set's steady rotors draw (physics::rotor_operating_point).
 TEST(PluginBattery, VoltageSagsByTheInternalResistanceAtHoverLoad) {
-  const control::PropulsionDataSet& data = control::propulsion_data();
+  const physics::PropulsionDataSet& data = physics::propulsion_data();
   const double thrust = 0.8 * 9.8 / 6.0, w = std::sqrt(thrust / data.C_L());  // the model's 0.8 kg (model_test)
   auto s = WeightlessAtSpeed(w);
   ASSERT_NE(s, nullptr);
@@ -605,15 +606,15 @@ TEST(PluginBattery, VoltageSagsByTheInternalResistanceAtHoverLoad) {
   for (int n = 0; n < 200; ++n) mj_step(s->m.get(), s->d.get());  // let the ESCs settle on the quantised command
   mj_forward(s->m.get(), s->d.get());
   const plugin::PropulsionNow& ps = s->p->propulsion_now();
-  const control::BatteryConstants& b = s->p->rotors().config().battery;
-  const double v_oc = control::battery_open_circuit_V(b, s->p->propulsion_state(s->m.get(), s->d.get()).battery_soc);
+  const physics::BatteryConstants& b = s->p->rotors().config().battery;
+  const double v_oc = physics::battery_open_circuit_V(b, s->p->propulsion_state(s->m.get(), s->d.get()).battery_soc);
   std::cout << "[ measured ] hover: battery " << ps.battery_V << " V (open circuit " << v_oc << " V), "
             << ps.battery_current_A << " A, " << ps.battery_power_W << " W, sag " << v_oc - ps.battery_V << " V\n";
   // 1e-6 V: the plugin solves v = v_oc - R_b P / v by three fixed-point passes (each shrinks the
   // error by R_b P / v^2 ~ 1 %).
   EXPECT_NEAR(ps.battery_V, v_oc - b.resistance_ohm * ps.battery_current_A, 1e-6);
   EXPECT_GT(v_oc - ps.battery_V, 0.05);  // not vacuous: 0.17 V at 17 A
-  const double model_W = 6 * control::rotor_operating_point(data.prop, data.motor, thrust).electrical_power_W;
+  const double model_W = 6 * physics::rotor_operating_point(data.prop, data.motor, thrust).electrical_power_W;
   // 0.5 %: the rotors run at the quantised command's speed (1 part in 2000 of w_max, 0.1 % of
   // thrust) and their motion from the exact hover state over 0.2 s.
   EXPECT_NEAR(ps.battery_power_W, model_W, 0.005 * model_W);
@@ -642,7 +643,7 @@ TEST(PluginBattery, EnergyDrawnIsEnergyDissipatedAndStored) {
     mj_step(s->m.get(), s->d.get());
     for (int i = 0; i < 6; ++i) {  // the values solved at this step's start (ps), at its speed w
       dissipated += dt * (ps.current_A[i] * ps.current_A[i] * p.motor.resistance_ohm +
-                          control::motor_loss_torque_Nm(p.motor, w[i]) * w[i] + ps.drag_torque_Nm[i] * w[i]);
+                          physics::motor_loss_torque_Nm(p.motor, w[i]) * w[i] + ps.drag_torque_Nm[i] * w[i]);
       spin_work += dt * p.inertia_kgm2 * w[i] * ps.omega_dot_rad_s2[i];
       euler += 0.5 * p.inertia_kgm2 * std::pow(ps.omega_dot_rad_s2[i] * dt, 2);
     }
@@ -708,7 +709,7 @@ TEST(PluginGyroscopic, ReactionTorquesInQfrcPassive) {
   ASSERT_NE(off_sim, nullptr);
   ASSERT_TRUE(s->p->rotors().config().gyroscopic);
   ASSERT_FALSE(off_sim->p->rotors().config().gyroscopic);
-  ASSERT_NEAR(s->v().rotor_inertia_kgm2, control::propulsion_data().rotor_inertia_kgm2(), 1e-18);
+  ASSERT_NEAR(s->v().rotor_inertia_kgm2, physics::propulsion_data().rotor_inertia_kgm2(), 1e-18);
   const Rotors w = {1700, 1900, 2100, 1600, 2000, 2300};
   Rotors hold, full;
   for (int i = 0; i < 6; ++i) hold[i] = w[i] / s->v().rotors[i].omega_max_rad_s, full[i] = 1.0;
@@ -888,7 +889,7 @@ TEST(PluginDeterminism, CopiedDataContinuesBitIdentically) {
 }
 
 // ---------------------------------------------------------------------------------------
-// 9. The air (issue 14): the plugin applies the models of control/aerodynamics.h exactly, each
+// 9. The air (issue 14): the plugin applies the models of physics/aerodynamics.h exactly, each
 //    effect alone (the others off), and a turbulent flight is still copied bit for bit.
 
 // The scene with only `effect` of the air on (external mode), the vehicle level at z, rotors
@@ -908,7 +909,7 @@ std::unique_ptr<Sim> OneAirEffect(const std::string& effect, double z, double w)
 double RotorHeight(const Sim& s, int i) { return s.d->site_xpos[3 * s.v().rotor_ids[i].site + 2]; }
 
 TEST(PluginAero, GroundEffectPerRotorAtItsOwnHeight) {
-  const double w = 1580.0, R = 0.5 * control::propulsion_data().prop.diameter_m;
+  const double w = 1580.0, R = 0.5 * physics::propulsion_data().prop.diameter_m;
   for (double z : {0.31, 0.5, 1.5}) {  // standing height, low, the scenarios' hover
     SCOPED_TRACE(z);
     auto s = OneAirEffect("ground_effect", z, w);
@@ -916,7 +917,7 @@ TEST(PluginAero, GroundEffectPerRotorAtItsOwnHeight) {
     SetTilts(*s, {0.0, 10 * kDeg, 0.0, 0.0});  // the top frame pitched: its rotors at three heights
     mj_forward(s->m.get(), s->d.get());
     for (int i = 0; i < 6; ++i) {
-      const double want = s->v().rotors[i].C_L * w * w * control::ground_effect_factor(RotorHeight(*s, i), R);
+      const double want = s->v().rotors[i].C_L * w * w * physics::ground_effect_factor(RotorHeight(*s, i), R);
       // 1e-12: the same formula at the same site height.
       EXPECT_NEAR(s->d->actuator_force[s->v().rotor_ids[i].actuator], want, 1e-12 * want) << "rotor " << i + 1;
     }
@@ -928,7 +929,7 @@ TEST(PluginAero, GroundEffectPerRotorAtItsOwnHeight) {
 // full overlap of top rotors 1 and 3's slipstreams on bottom rotors 5 and 6 (the geometry of
 // aerodynamics_test); the bottom thrusts carry exactly the model's factor.
 TEST(PluginAero, SlipstreamFactorOnTheBottomRotorsIsTheModels) {
-  const double w = 1580.0, R = 0.5 * control::propulsion_data().prop.diameter_m;
+  const double w = 1580.0, R = 0.5 * physics::propulsion_data().prop.diameter_m;
   double factor_at[3] = {0, 0, 0};
   int k = 0;
   for (double pitch_deg : {0.0, 5.0, 17.0}) {
@@ -945,11 +946,11 @@ TEST(PluginAero, SlipstreamFactorOnTheBottomRotorsIsTheModels) {
       for (int j = 0; j < 3; ++j) {
         const Vec3 p_j = ToVec3(s->d->site_xpos + 3 * s->v().rotor_ids[j].site);
         const Vec3 n_j = ToMat3(s->d->site_xmat + 9 * s->v().rotor_ids[j].site).col(2);
-        const double v_h = control::induced_velocity_hover_m_s(s->v().rotors[j].C_L * w * w, R, 1.225);
-        const control::WakeCrossing c = control::wake_at_plane(p_j, n_j, R, v_h, Vec3::Zero(), p_i, n_i);
-        if (c.reaches) overlap += control::disc_overlap_fraction((c.centre - p_i).norm(), c.radius_m, R);
+        const double v_h = physics::induced_velocity_hover_m_s(s->v().rotors[j].C_L * w * w, R, 1.225);
+        const physics::WakeCrossing c = physics::wake_at_plane(p_j, n_j, R, v_h, Vec3::Zero(), p_i, n_i);
+        if (c.reaches) overlap += physics::disc_overlap_fraction((c.centre - p_i).norm(), c.radius_m, R);
       }
-      const double f = control::interference_factor(std::min(overlap, 1.0)).thrust;
+      const double f = physics::interference_factor(std::min(overlap, 1.0)).thrust;
       const double want = s->v().rotors[i].C_L * w * w * f;
       EXPECT_NEAR(s->d->actuator_force[s->v().rotor_ids[i].actuator], want, 1e-12 * want) << "rotor " << i + 1;
       EXPECT_EQ(s->p->aero_now().interference[i], f);
@@ -978,7 +979,7 @@ TEST(PluginAero, RotorDragOpposesTheMotionWithTheModelsSize) {
     mj_forward(x->m.get(), x->d.get());
   }
   const Vec3 got = ToVec3(s->d->qfrc_passive + s->v().root_dof) - ToVec3(off->d->qfrc_passive + off->v().root_dof);
-  const Vec3 want(-6 * control::h_force_coefficient() * w * 2.0, 0.0, 0.0);
+  const Vec3 want(-6 * physics::h_force_coefficient() * w * 2.0, 0.0, 0.0);
   EXPECT_NEAR((got - want).norm(), 0.0, 1e-12 * want.norm()) << got.transpose();
   const plugin::AeroNow& a = s->p->aero_now();
   EXPECT_NEAR(a.force_W[0], want.x(), 1e-12 * want.norm());
@@ -989,10 +990,10 @@ TEST(PluginAero, RotorDragOpposesTheMotionWithTheModelsSize) {
 TEST(PluginAero, TurbulentFlightCopiesBitForBit) {
   auto s = MakeSim({}, {{"wind.turbulence", "moderate"}, {"wind.seed", "7"}}, true);
   ASSERT_NE(s, nullptr);
-  control::WindSettings wind = s->p->aero_config().wind;
-  ASSERT_EQ(wind.turbulence, control::Turbulence::kModerate);
+  physics::WindSettings wind = s->p->aero_config().wind;
+  ASSERT_EQ(wind.turbulence, physics::Turbulence::kModerate);
   wind.gust_count = 1;
-  wind.gusts[0] = control::Gust{0.8, 0.5, Vec3(0, 3, 0)};
+  wind.gusts[0] = physics::Gust{0.8, 0.5, Vec3(0, 3, 0)};
   plugin::AeroConfig air = s->p->aero_config();
   air.wind = wind;
   s->p->set_aero_config(air);

@@ -1,5 +1,5 @@
 // Checks that a plugin instance's propulsion config keys are the data set's values
-// (controller/propulsion_data.h), so that no MJCF drifts from the cited source.
+// (physics/propulsion_data.h), so that no MJCF drifts from the cited source.
 #pragma once
 
 #include <cstdlib>
@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
 
 namespace dualhex::test {
 
 inline void ExpectPropulsionConfigIsTheDataSet(const mjModel* m, int instance) {
-  const control::PropulsionDataSet& data = control::propulsion_data();
+  const physics::PropulsionDataSet& data = physics::propulsion_data();
   auto text = [&](const char* key) {
     const char* v = mj_getPluginConfig(m, instance, key);
     EXPECT_TRUE(v && *v) << "config key " << key << " is not written out";

@@ -1,7 +1,7 @@
-// Tests of the wind model (controller/include/dualhex/controller/wind.h): the Dryden filters'
+// Tests of the wind model (physics/include/dualhex/physics/wind.h): the Dryden filters'
 // spectra against the MIL PSDs (Welch estimate), their standard deviations, the 1-cosine gust,
 // determinism, turbulence none, the MIL scales at two heights, and V = 0.
-#include "dualhex/controller/wind.h"
+#include "dualhex/physics/wind.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <vector>
 
-namespace dc = dualhex::control;
+namespace dc = dualhex::physics;
 using dc::Vec3;
 
 namespace {

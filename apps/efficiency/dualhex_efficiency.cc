@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const std::string src = dualhex::runner::data_dir();  // models/, scenarios/
-  const control::PowerModel pm;
+  const physics::PowerModel pm;
   std::vector<Row> rows;
   std::vector<runner::Scenario> scenarios(efficiency::tasks().size());
   for (size_t t = 0; t < efficiency::tasks().size(); ++t) {
@@ -188,14 +188,14 @@ int main(int argc, char** argv) {
       }
     }
   }
-  const control::RotorOperatingPoint hop = control::rotor_operating_point(pm, hover_thrust_N);
+  const physics::RotorOperatingPoint hop = physics::rotor_operating_point(pm, hover_thrust_N);
   const double hover_W = 6.0 * hop.electrical_power_W + pm.avionics_W;
   nlohmann::ordered_json j;
   j["power_model"] = {
-      {"source", "controller/power_model.h: propulsion_data.h's prop, motor and battery in their steady state"},
+      {"source", "physics/power_model.h: propulsion_data.h's prop, motor and battery in their steady state"},
       {"air_density_kg_m3", pm.prop.air_density_kg_m3}, {"prop_diameter_m", pm.prop.diameter_m},
       {"prop_C_T", pm.prop.C_T}, {"prop_C_P", pm.prop.C_P},
-      {"C_L_Ns2", control::prop_thrust_coefficient_Ns2(pm.prop)}, {"kappa_m", control::prop_drag_ratio_m(pm.prop)},
+      {"C_L_Ns2", physics::prop_thrust_coefficient_Ns2(pm.prop)}, {"kappa_m", physics::prop_drag_ratio_m(pm.prop)},
       {"motor_kv_rpm_per_V", pm.motor.kv_rpm_per_V}, {"motor_resistance_ohm", pm.motor.resistance_ohm},
       {"motor_no_load_current_A", pm.motor.no_load_current_A}, {"motor_no_load_voltage_V", pm.motor.no_load_voltage_V},
       {"avionics_W", pm.avionics_W}, {"battery_cells", pm.battery.cells}, {"battery_capacity_Ah", pm.battery.capacity_Ah},
@@ -211,16 +211,16 @@ int main(int argc, char** argv) {
                       {"motor_voltage_V", hop.voltage_V},
                       {"electrical_power_per_rotor_W", hop.electrical_power_W},
                       {"copper_loss_per_rotor_W", hop.current_A * hop.current_A * pm.motor.resistance_ohm},
-                      {"no_load_loss_per_rotor_W", control::motor_loss_torque_Nm(pm.motor, hop.omega_rad_s) * hop.omega_rad_s},
+                      {"no_load_loss_per_rotor_W", physics::motor_loss_torque_Nm(pm.motor, hop.omega_rad_s) * hop.omega_rad_s},
                       {"total_power_W", hover_W},
-                      {"figure_of_merit", control::figure_of_merit(pm, hover_thrust_N)},
-                      {"motor_efficiency", control::motor_efficiency(pm, hover_thrust_N)},
+                      {"figure_of_merit", physics::figure_of_merit(pm, hover_thrust_N)},
+                      {"motor_efficiency", physics::motor_efficiency(pm, hover_thrust_N)},
                       {"battery_mean_terminal_V", pm.mean_terminal_V(hover_W)},
                       {"battery_current_A", hover_W / pm.mean_terminal_V(hover_W)},
                       {"battery_internal_loss_W", pm.internal_loss_W(hover_W)},
                       {"usable_energy_J", pm.usable_energy_J(hover_W)},
-                      {"endurance_s", control::endurance_s(pm, hover_W)},
-                      {"endurance_min", control::endurance_s(pm, hover_W) / 60.0}};
+                      {"endurance_s", physics::endurance_s(pm, hover_W)},
+                      {"endurance_min", physics::endurance_s(pm, hover_W) / 60.0}};
   j["lateral_capacity_level_hover"] = capj;
   j["rows"] = nlohmann::ordered_json::array();
   std::ostringstream csv;

@@ -13,7 +13,7 @@ constexpr double kDeg = 57.29577951308232;
 // Accumulates one flight, step by step (power) and at the trace rate (errors).
 struct Accumulator {
   double settle, mg, dt;
-  control::PowerModel pm;
+  physics::PowerModel pm;
   double e_model_total = 0, e_model_win = 0, t_win = 0, thrust_sum = 0;
   double e_bat_prev = 0, e_bat_win_start = 0, e_bat_last = 0, loss_win = 0;
   bool in_window = false;
@@ -24,7 +24,7 @@ struct Accumulator {
   // After a physics step: the thrusts it applied and the propulsion state it advanced.
   void step(double t_after, const double* thrust, int n, double f_max, const plugin::PropulsionState& ps,
             const plugin::PropulsionNow& now) {
-    const double P = control::electrical_power_W(pm, thrust, n);
+    const double P = physics::electrical_power_W(pm, thrust, n);
     e_model_total += P * dt;
     e_bat_last = ps.battery_energy_J;
     soc_end = ps.battery_soc;
@@ -64,14 +64,14 @@ struct Accumulator {
     out->energy_J = e_bat_last - e_bat_win_start;
     out->energy_total_J = e_bat_last;
     out->mean_power_W = t_win > 0 ? out->energy_J / t_win : 0.0;
-    out->endurance_min = control::endurance_s(pm, out->mean_power_W) / 60.0;
+    out->endurance_min = physics::endurance_s(pm, out->mean_power_W) / 60.0;
     out->battery_loss_W = t_win > 0 ? loss_win / t_win : 0.0;
     out->battery_soc_end = soc_end;
     out->battery_min_V = steps_win > 0 ? v_min : 0.0;
     out->peak_motor_current_A = i_peak;
     out->model_energy_J = e_model_win;
     out->model_power_W = t_win > 0 ? e_model_win / t_win : 0.0;
-    out->model_endurance_min = control::endurance_s(pm, out->model_power_W) / 60.0;
+    out->model_endurance_min = physics::endurance_s(pm, out->model_power_W) / 60.0;
     out->power_agreement_pct = out->model_power_W > 0 ? 100.0 * (out->mean_power_W - out->model_power_W) / out->model_power_W : 0.0;
     out->thrust_ratio = steps_win > 0 ? thrust_sum / steps_win / mg : 0.0;
     out->position_rms_m = samples > 0 ? std::sqrt(pos_sq / samples) : 0.0;
@@ -110,7 +110,7 @@ const std::vector<TaskSpec>& tasks() {
   return t;
 }
 
-bool fly(const runner::Scenario& sc, const VehicleSpec& v, const control::PowerModel& pm,
+bool fly(const runner::Scenario& sc, const VehicleSpec& v, const physics::PowerModel& pm,
          const std::string& source_dir, FlightEnergy* out, std::string* error) {
   out->task = sc.name;
   out->vehicle = v.id;

@@ -5,7 +5,7 @@
 //              the motors' copper and no-load losses, the prop's Q w, and the ESC speed
 //              loops' transients (rotor spin-up and braking) included; the pack's internal
 //              loss R_b i_bat^2 is not in it (it is reported apart, and the endurance counts it);
-//   model      control/power_model.h from the thrusts applied at that step: the same motor
+//   model      physics/power_model.h from the thrusts applied at that step: the same motor
 //              and prop in their steady state, rotor by rotor.
 // The dual-frame vehicle flies through runner::Simulation (exactly what dualhex-sim flies),
 // the rigid comparison vehicles through RigidSimulation; both read the same scenario file.
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "dualhex/controller/power_model.h"
+#include "dualhex/physics/power_model.h"
 #include "runner/scenario.h"
 
 namespace dualhex::efficiency {
@@ -64,7 +64,7 @@ struct FlightEnergy {
 
 // Flies sc on v (model: v.scene under source_dir, or the scenario's for the dual-frame).
 // False and *error on bad input; a diverged flight is a result with diverged = true.
-bool fly(const runner::Scenario& sc, const VehicleSpec& v, const control::PowerModel& pm,
+bool fly(const runner::Scenario& sc, const VehicleSpec& v, const physics::PowerModel& pm,
          const std::string& source_dir, FlightEnergy* out, std::string* error);
 
 }  // namespace dualhex::efficiency

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "dualhex/controller/body_controller.h"
-#include "dualhex/controller/power_model.h"
+#include "dualhex/physics/power_model.h"
 
 namespace dualhex::runner {
 
@@ -24,7 +24,7 @@ MetricsAccumulator::MetricsAccumulator(double settle_time_s, double mass_kg, dou
 
 void MetricsAccumulator::add(const Sample& s) {
   ++n_all_;
-  const double power_W = control::electrical_power_W(control::PowerModel(), s.thrust_N.data(), 6);
+  const double power_W = physics::electrical_power_W(physics::PowerModel(), s.thrust_N.data(), 6);
   if (last_t_ >= 0.0) energy_J_ += power_W * (s.t_s - last_t_);
   last_t_ = s.t_s;
   if (s.t_s + 1e-9 >= settle_) power_sum_ += power_W;
@@ -156,7 +156,7 @@ std::map<std::string, double> MetricsAccumulator::finish(double wall_time_s, dou
   }
   m["mean_electrical_power_W"] = power_sum_ / n;  // after settle (hover_thrust_ratio: thrust sum / m g)
   m["energy_J"] = energy_J_;                       // whole run, electrical
-  m["endurance_min"] = control::endurance_s(control::PowerModel(), power_sum_ / n) / 60.0;
+  m["endurance_min"] = physics::endurance_s(physics::PowerModel(), power_sum_ / n) / 60.0;
   m["peak_motor_current_A"] = peak_current_A_;
   m["current_limit_time_s"] = current_limit_time_;
   m["min_battery_voltage_V"] = std::isfinite(min_battery_V_) ? min_battery_V_ : 0.0;

@@ -46,7 +46,7 @@ class MetricsAccumulator {
   double est_pos_sq_ = 0, est_pos_max_ = 0, est_att_sq_ = 0, est_tilt_sq_ = 0;
   std::vector<std::pair<double, double>> dropouts_;
   double dropout_pos_max_ = 0, last_exceed_after_dropout_ = -1;
-  // Electrical power of the applied thrusts (controller/power_model.h, issue 8).
+  // Electrical power of the applied thrusts (physics/power_model.h, issue 8).
   double power_sum_ = 0, energy_J_ = 0, last_t_ = -1;
   // The plugin's propulsion and battery (issue 13).
   double peak_current_A_ = 0, current_limit_time_ = 0, min_battery_V_ = HUGE_VAL, battery_soc_ = 0;

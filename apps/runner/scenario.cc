@@ -440,13 +440,13 @@ void Parser::parse_air(const tinyxml2::XMLElement* root, Scenario* s) const {
   const tinyxml2::XMLElement* wind = single(root, "wind");
   const tinyxml2::XMLElement* gust = root->FirstChildElement("gust");
   if (!wind && !gust) return;
-  control::WindSettings w;
+  physics::WindSettings w;
   if (wind) {
     check_attributes(wind, {"mean", "turbulence", "seed"});
     check_children(wind, {});
     vec3(wind, "mean", closed(-50.0, 50.0, "m/s"), &w.mean_W);
     const int t = choice(wind, "turbulence", {"none", "light", "moderate", "severe"});
-    if (t >= 0) w.turbulence = static_cast<control::Turbulence>(t);
+    if (t >= 0) w.turbulence = static_cast<physics::Turbulence>(t);
     double seed = 1.0;
     if (number(wind, "seed", closed(0.0, 9007199254740992.0, "(a whole number)"), &seed)) {
       if (seed != std::floor(seed)) fail(wind, field(wind, "seed"), "is not a whole number", "a whole number in [0, 2^53]");
@@ -456,10 +456,10 @@ void Parser::parse_air(const tinyxml2::XMLElement* root, Scenario* s) const {
   for (; gust; gust = gust->NextSiblingElement("gust")) {
     check_attributes(gust, {"start", "duration", "amplitude"});
     check_children(gust, {});
-    if (w.gust_count == control::kMaxGusts)
-      fail(gust, "scenario/gust", "more than " + std::to_string(control::kMaxGusts) + " gusts",
-           "at most " + std::to_string(control::kMaxGusts));
-    control::Gust& g = w.gusts[w.gust_count++];
+    if (w.gust_count == physics::kMaxGusts)
+      fail(gust, "scenario/gust", "more than " + std::to_string(physics::kMaxGusts) + " gusts",
+           "at most " + std::to_string(physics::kMaxGusts));
+    physics::Gust& g = w.gusts[w.gust_count++];
     require(gust, "start", "a time in s");
     require(gust, "duration", "a duration in s");
     require(gust, "amplitude", "vx vy vz in m/s");

@@ -13,7 +13,7 @@
 #include "dualhex/controller/estimator.h"
 #include "dualhex/plugin/imperfections.h"
 #include "dualhex/plugin/rotor_set.h"
-#include "dualhex/controller/wind.h"
+#include "dualhex/physics/wind.h"
 #include "dualhex/plugin/sensors.h"
 
 namespace dualhex::runner {
@@ -54,7 +54,7 @@ struct BatterySettings {
 // the plugin's config (models/dualhex.xml: every effect on, calm air).
 struct AirSettings {
   std::optional<bool> interference, rotor_drag, inflow, ground_effect, airframe_drag;
-  std::optional<control::WindSettings> wind;  // <wind>, with every <gust> (calm if only gusts)
+  std::optional<physics::WindSettings> wind;  // <wind>, with every <gust> (calm if only gusts)
 };
 
 // One pass/fail criterion: metric <= max (or >= min), with a separate limit for the

@@ -124,12 +124,12 @@ void Controller::frame_tick(const Measurement& m, ControllerState& s) const {
   std::array<double, 6> delivered{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
   s.drag_torque_excess_Nm = 0.0;
   if (settings_.frame.interference_compensation) {
-    const std::array<InterferenceFactor, 6> f =
+    const std::array<physics::InterferenceFactor, 6> f =
         predicted_interference(params_, frame_rotation(s.tilt_rad[0], s.tilt_rad[1]),
                                frame_rotation(s.tilt_rad[2], s.tilt_rad[3]), s.thrust_cmd_N,
                                m.R_WB.transpose() * m.v_W);
     for (int i = 3; i < 6; ++i) {
-      const InterferenceFactor& fi = f[static_cast<std::size_t>(i)];
+      const physics::InterferenceFactor& fi = f[static_cast<std::size_t>(i)];
       const double mixed = s.thrust_cmd_N[i];
       s.thrust_cmd_N[i] = std::min(mixed / fi.thrust, f_max);
       delivered[static_cast<std::size_t>(i)] = fi.thrust;

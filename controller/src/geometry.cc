@@ -1,5 +1,5 @@
 #include "dualhex/controller/geometry.h"
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
 
 #include <cmath>
 
@@ -25,7 +25,7 @@ VehicleParams default_vehicle_params() {
   p.bottom.spin = -1.0;  // clockwise
   p.top.J_F = Vec3(4.5e-4, 4.5e-4, 8.8e-4).asDiagonal();  // kg m^2, models/README.md
   p.bottom.J_F = p.top.J_F;
-  const PropulsionDataSet& prop = propulsion_data();
+  const physics::PropulsionDataSet& prop = physics::propulsion_data();
   p.kappa_m = prop.kappa_m();
   p.C_L = prop.C_L();
   p.omega_max_rad_s = prop.omega_max_rad_s();

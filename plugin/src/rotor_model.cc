@@ -16,14 +16,14 @@ EscGains esc_gains(const RotorParams& p, double tau_scale) {
 
 RotorDrive rotor_drive(const RotorParams& p, const EscGains& g, const RotorCondition& c, double w, double w_ref,
                        double x_I, double v_bat, double thrust_N) {
-  const control::MotorConstants& m = p.motor;
+  const physics::MotorConstants& m = p.motor;
   RotorDrive r;
-  const double e = control::motor_back_emf_V(m, w);
+  const double e = physics::motor_back_emf_V(m, w);
   // Speed loop: the voltage for the current it asks; open loop (tau_esc 0): duty = command.
   const double v_req = p.tau_esc_s > 0.0 ? e + m.resistance_ohm * (g.kp_A_s_per_rad * (w_ref - w) + x_I)
                                          : w_ref / p.omega_max_rad_s * v_bat;
   double v = std::clamp(v_req, 0.0, std::fmax(v_bat, 0.0));
-  double i = control::motor_current_A(m, v, w);
+  double i = physics::motor_current_A(m, v, w);
   if (i < 0.0 && !p.active_braking) {
     i = 0.0;  // the freewheeling diodes block reverse current: the winding floats at e
     v = e;
@@ -36,7 +36,7 @@ RotorDrive rotor_drive(const RotorParams& p, const EscGains& g, const RotorCondi
   r.voltage_V = v;
   r.current_A = i;
   r.battery_current_A = v_bat > 0.0 ? v * i / v_bat : 0.0;
-  r.motor_torque_Nm = control::motor_shaft_torque_Nm(m, i, w);
+  r.motor_torque_Nm = physics::motor_shaft_torque_Nm(m, i, w);
   if (c.stalled) return r;  // locked: the torque does not turn it (omega_dot 0)
   r.drag_torque_Nm = p.kappa_m * thrust_N;
   r.omega_dot_rad_s2 = (r.motor_torque_Nm - r.drag_torque_Nm) / rotor_inertia_kgm2(p, c);
@@ -52,7 +52,7 @@ double esc_integral_next(const RotorParams& p, const EscGains& g, int saturation
 double esc_integral_steady(const RotorParams& p, const RotorCondition& c, double w) {
   if (c.stalled) return 0.0;
   const double drag = c.prop_lost ? 0.0 : p.kappa_m * rotor_thrust(p, w, c.thrust_scale);
-  return (drag + control::motor_loss_torque_Nm(p.motor, w)) / p.motor.torque_constant_Nm_A();
+  return (drag + physics::motor_loss_torque_Nm(p.motor, w)) / p.motor.torque_constant_Nm_A();
 }
 
 double rotor_inertia_kgm2(const RotorParams& p, const RotorCondition& c) {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
 #include "dualhex/plugin/instance_names.h"
 
 namespace dualhex::plugin {
@@ -39,7 +39,7 @@ RotorRunState default_rotor_run_state() {
 }
 
 RotorConfig default_rotor_config() {
-  const control::PropulsionDataSet& data = control::propulsion_data();
+  const physics::PropulsionDataSet& data = physics::propulsion_data();
   RotorConfig c;
   RotorParams& p = c.nominal;
   p.C_L = data.C_L();
@@ -58,8 +58,8 @@ RotorConfig default_rotor_config() {
 
 bool read_rotor_config(ConfigReader& c, RotorConfig* out) {
   RotorParams& p = out->nominal;
-  control::MotorConstants& mc = p.motor;
-  control::BatteryConstants& b = out->battery;
+  physics::MotorConstants& mc = p.motor;
+  physics::BatteryConstants& b = out->battery;
   c.number("thrust_coefficient", 0.0, 1e-3, "N s^2", &p.C_L, true);
   c.number("omega_max", 0.0, 1e5, "rad/s", &p.omega_max_rad_s, true);
   c.number("tau_esc", 0.0, 1.0, "s (0: open loop, duty = command)", &p.tau_esc_s);
@@ -223,7 +223,7 @@ void RotorSet::solve(const mjData* d, const double* u, const RotorRunState& run,
     ps->omega_ref_rad_s[i] = sent * params_[i].omega_max_rad_s;
     ps->speed_error_rad_s[i] = ps->omega_ref_rad_s[i] - speed(d, i);
   }
-  double v_bat = control::battery_open_circuit_V(config_.battery, state.battery_soc);
+  double v_bat = physics::battery_open_circuit_V(config_.battery, state.battery_soc);
   double power = 0.0;
   RotorDrive drive[kMaxRotors];
   for (int pass = 0; pass < kBatteryPasses; ++pass) {
@@ -233,7 +233,7 @@ void RotorSet::solve(const mjData* d, const double* u, const RotorRunState& run,
                              state.esc_integral_A[i], v_bat, thrust[i]);
       power += drive[i].voltage_V * drive[i].current_A;
     }
-    if (pass + 1 < kBatteryPasses) v_bat = control::battery_terminal_V(config_.battery, state.battery_soc, power);
+    if (pass + 1 < kBatteryPasses) v_bat = physics::battery_terminal_V(config_.battery, state.battery_soc, power);
   }
   // The drives are those of v_bat; report the battery at that voltage (its current is the
   // power the ESCs draw at it: the energy balance closes exactly).

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "dualhex/controller/aerodynamics.h"
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/aerodynamics.h"
+#include "dualhex/physics/propulsion_data.h"
 
 namespace dualhex::plugin {
 namespace {
@@ -44,7 +44,7 @@ bool read_aero_config(ConfigReader& c, AeroConfig* out) {
   out->wind.mean_W = Vec3(mean[0], mean[1], mean[2]);
   int turbulence = static_cast<int>(out->wind.turbulence);
   c.choice("wind.turbulence", {"none", "light", "moderate", "severe"}, &turbulence);
-  out->wind.turbulence = static_cast<control::Turbulence>(turbulence);
+  out->wind.turbulence = static_cast<physics::Turbulence>(turbulence);
   double seed = static_cast<double>(out->wind.seed);
   c.whole_number("wind.seed", 0.0, 9007199254740992.0, "", &seed);
   out->wind.seed = static_cast<std::uint64_t>(seed);
@@ -57,7 +57,7 @@ void VehicleAero::configure(const mjModel*, const VehicleModel& v, const AeroCon
   frames_[0] = v.top.body;
   frames_[1] = v.bottom.body;
   for (int i = 0; i < 6; ++i) rotor_site_[i] = v.rotor_ids[i].site;
-  const control::PropulsionDataSet& data = control::propulsion_data();
+  const physics::PropulsionDataSet& data = physics::propulsion_data();
   rotor_radius_m_ = 0.5 * data.prop.diameter_m;
   air_density_kg_m3_ = data.prop.air_density_kg_m3;
 }
@@ -70,13 +70,13 @@ AeroNow still_air_now() {
 
 void VehicleAero::reset(AeroState* as) const {
   *as = AeroState{};
-  control::wind_reset(config_.wind, &as->wind);
+  physics::wind_reset(config_.wind, &as->wind);
 }
 
 void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, const RotorRunState& run,
                         const AeroState& state, AeroNow* as, PropulsionNow* ps, BodyWrenches* wrenches) const {
   const double rho = air_density_kg_m3_, R = rotor_radius_m_;
-  const Vec3 wind_W = control::wind_velocity_W(config_.wind, state.wind, d->time);
+  const Vec3 wind_W = physics::wind_velocity_W(config_.wind, state.wind, d->time);
   Vec3 total_W = Vec3::Zero();
   Vec3 pos[kMaxRotors], axis[kMaxRotors], v_rel[kMaxRotors], air_rel[kMaxRotors];
   double v_h[kMaxRotors], omega[kMaxRotors], static_thrust[kMaxRotors];
@@ -89,18 +89,18 @@ void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, con
     omega[i] = rotors.speed(d, i);
     // The static thrust (no aerodynamic factor) sets the slipstream: C_L w^2 x its condition.
     static_thrust[i] = rotors.static_thrust_N(d, i, run);
-    v_h[i] = control::induced_velocity_hover_m_s(static_thrust[i], R, rho);
+    v_h[i] = physics::induced_velocity_hover_m_s(static_thrust[i], R, rho);
   }
   for (int i = 0; i < 6; ++i) {
     double inflow = 1.0, ground = 1.0, interference = 1.0, interference_torque = 1.0;
     if (config_.inflow && v_h[i] > 0.0) {
       const double climb = v_rel[i].dot(axis[i]);
-      inflow = control::inflow_thrust_factor(climb, (v_rel[i] - climb * axis[i]).norm(), v_h[i]);
+      inflow = physics::inflow_thrust_factor(climb, (v_rel[i] - climb * axis[i]).norm(), v_h[i]);
     }
-    if (config_.ground_effect) ground = control::ground_effect_factor(pos[i].z() - config_.ground_height_m, R);
+    if (config_.ground_effect) ground = physics::ground_effect_factor(pos[i].z() - config_.ground_height_m, R);
     if (config_.interference && i >= 3) {
-      const control::InterferenceFactor f =
-          control::slipstream_interference(pos, axis, v_h, air_rel, 3, R, pos[i], axis[i]);
+      const physics::InterferenceFactor f =
+          physics::slipstream_interference(pos, axis, v_h, air_rel, 3, R, pos[i], axis[i]);
       interference = f.thrust;
       interference_torque = f.torque;
     }
@@ -118,13 +118,13 @@ void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, con
       wrenches->add_torque(m, d, m->site_bodyid[rotor_site_[i]], tau.data());
     }
     if (config_.rotor_drag) {
-      const Vec3 h = control::rotor_h_force(axis[i], v_rel[i], omega[i], control::h_force_coefficient());
+      const Vec3 h = physics::rotor_h_force(axis[i], v_rel[i], omega[i], physics::h_force_coefficient());
       wrenches->add_force_at(m, d, m->site_bodyid[rotor_site_[i]], h.data(), d->site_xpos + 3 * rotor_site_[i]);
       total_W += h;
     }
   }
   if (config_.airframe_drag) {
-    const control::AirframeDrag a = control::airframe_drag_areas();
+    const physics::AirframeDrag a = physics::airframe_drag_areas();
     const int bodies[3] = {fuselage_, frames_[0], frames_[1]};
     for (int k = 0; k < 3; ++k) {
       const int b = bodies[k];
@@ -146,8 +146,8 @@ void VehicleAero::apply(const mjModel* m, mjData* d, const RotorSet& rotors, con
 }
 
 void VehicleAero::advance(const mjModel* m, const AeroNow& start, AeroState* as) const {
-  if (config_.wind.turbulence == control::Turbulence::kNone) return;
-  control::wind_step(config_.wind, m->opt.timestep, start.height_m, start.airspeed_m_s, &as->wind);
+  if (config_.wind.turbulence == physics::Turbulence::kNone) return;
+  physics::wind_step(config_.wind, m->opt.timestep, start.height_m, start.airspeed_m_s, &as->wind);
 }
 
 }  // namespace dualhex::plugin

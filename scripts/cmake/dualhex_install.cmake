@@ -2,12 +2,13 @@
 # CMakeLists.txt after the targets, which install themselves (controller/, plugin/, apps/):
 #   bin/                          dualhex-sim, dualhex-render, dualhex-efficiency, dualhex-bench
 #   lib/libdualhex_plugin.so      the engine plugins dualhex.vehicle, dualhex.rigid
-#   lib/libdualhex_controller.a   the controller (Eigen only)
-#   include/dualhex/              controller/*.h, plugin/*.h, version.h
+#   lib/libdualhex_physics.a      the plant models (Eigen only)
+#   lib/libdualhex_controller.a   the controller (Eigen and the physics)
+#   include/dualhex/              physics/*.h, controller/*.h, plugin/*.h, version.h
 #   share/dualhex/models/         scene.xml, dualhex.xml, the comparison vehicles
 #   share/dualhex/scenarios/      the scenario and sweep files (they name ../models/)
 #   lib/cmake/dualhex/            dualhexConfig.cmake: find_package(dualhex)
-# Components: controller, plugin, apps, data, cmake (cmake --install --component NAME).
+# Components: physics, controller, plugin, apps, data, cmake (cmake --install --component NAME).
 include(CMakePackageConfigHelpers)
 
 set(DUALHEX_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/dualhex")
@@ -18,6 +19,8 @@ install(DIRECTORY models/ DESTINATION ${DUALHEX_INSTALL_DATADIR}/models COMPONEN
 install(DIRECTORY scenarios/ DESTINATION ${DUALHEX_INSTALL_DATADIR}/scenarios COMPONENT data
         PATTERN fuzz_input.xml EXCLUDE)
 
+install(EXPORT dualhex-physics-targets NAMESPACE dualhex:: DESTINATION ${DUALHEX_INSTALL_CMAKEDIR}
+        FILE dualhex-physics-targets.cmake COMPONENT cmake)
 install(EXPORT dualhex-controller-targets NAMESPACE dualhex:: DESTINATION ${DUALHEX_INSTALL_CMAKEDIR}
         FILE dualhex-controller-targets.cmake COMPONENT cmake)
 install(EXPORT dualhex-plugin-targets NAMESPACE dualhex:: DESTINATION ${DUALHEX_INSTALL_CMAKEDIR}

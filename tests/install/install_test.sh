@@ -3,7 +3,8 @@
 # temporary prefix with `cmake --install`, moves the prefix (nothing may point back into the
 # build or source tree but the libmujoco it was built against), then:
 #   1. configures and builds tests/install/consumer/, a project outside dualhex that does
-#      find_package(dualhex EXACT <VERSION>) and runs its programs: allocation_check
+#      find_package(dualhex EXACT <VERSION>) and runs its programs: physics_check
+#      (dualhex::physics alone, two propulsion constants), allocation_check
 #      (dualhex::controller, known allocation answers), hover.c (C: mj_loadPluginLibrary of the
 #      installed plugin, the installed scene.xml, 2 s hover within 1 mm), link_plugin
 #      (links dualhex::plugin; version.h and the MuJoCo version);
@@ -51,8 +52,8 @@ P="$T/prefix"
 echo "install_test: installed into a temporary prefix (moved after install)"
 
 for f in bin/dualhex-sim bin/dualhex-render bin/dualhex-efficiency bin/dualhex-bench \
-  lib/libdualhex_plugin.so lib/libdualhex_controller.a \
-  include/dualhex/version.h include/dualhex/controller/allocation.h include/dualhex/plugin/engine_plugin.h \
+  lib/libdualhex_plugin.so lib/libdualhex_physics.a lib/libdualhex_controller.a \
+  include/dualhex/version.h include/dualhex/physics/wind.h include/dualhex/controller/allocation.h include/dualhex/plugin/engine_plugin.h \
   share/dualhex/models/scene.xml share/dualhex/models/dualhex.xml share/dualhex/models/coplanar_scene.xml \
   share/dualhex/scenarios/yaw_turn.xml share/dualhex/scenarios/efficiency/hover.xml \
   share/dualhex/scenarios/sweeps/robustness.xml \
@@ -78,7 +79,7 @@ plugin_dep="$(ldd "$P/bin/dualhex-sim" | sed -n 's/^[[:space:]]*libdualhex_plugi
 step consumer_configure "$CMAKE" -S "$SRC/tests/install/consumer" -B "$T/consumer" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$P" -DDUALHEX_EXPECTED_VERSION="$VERSION" "${compilers[@]}"
 step consumer_build "$CMAKE" --build "$T/consumer" -j 2
-for prog in allocation_check hover link_plugin; do
+for prog in physics_check allocation_check hover link_plugin; do
   step "$prog" "$T/consumer/$prog"
   cat "$T/$prog.log"
 done

@@ -48,7 +48,7 @@ MODELS = os.path.join(REPO, "models")
 SCENE = os.path.join(MODELS, "scene.xml")
 
 # Physical constants the model declares (models/dualhex.xml, scene.xml).
-C_L = 5.221570012628015e-7  # N s^2, config key thrust_coefficient (controller/propulsion_data.h)
+C_L = 5.221570012628015e-7  # N s^2, config key thrust_coefficient (physics/propulsion_data.h)
 OMEGA_MAX = 2231.4446622439714  # rad/s, config key omega_max: w_cmd = u * OMEGA_MAX
 KAPPA = 0.014275714276855098    # m, |gear[5]|: drag torque = KAPPA * thrust
 KT = 60.0 / (2 * np.pi * 2400.0)  # N m/A, 1 / Kv (config key motor_kv)

@@ -25,7 +25,7 @@
         <!-- internal: the controller flies the vehicle to the reference; external: ctrl drives the ESCs. -->
         <config key="mode" value="internal"/>
         <!-- Propulsion (issue 13; models/README.md has the data set and its sources, every
-             value here is derived from it in controller/propulsion_data.h): the APC 4.2x4
+             value here is derived from it in physics/propulsion_data.h): the APC 4.2x4
              prop (C_L; kappa is each rotor's gear[5]), the T-Motor F40-III 2400KV motor,
              a DShot ESC with active braking and a 6 ms speed loop, a 3S 1300 mAh LiPo. -->
         <config key="thrust_coefficient" value="5.221570012628015e-7"/>

@@ -9,7 +9,12 @@ find_package(dualhex ${DUALHEX_EXPECTED_VERSION} EXACT REQUIRED)
 message(STATUS "dualhex ${dualhex_VERSION} (MuJoCo ${dualhex_MUJOCO_VERSION}): plugin ${dualhex_PLUGIN_LIBRARY}, "
                "models ${dualhex_MODELS_DIR}")
 
-# The controller alone: Eigen and dualhex::controller, no MuJoCo.
+# The plant models alone: Eigen and dualhex::physics, no controller, no MuJoCo.
+add_executable(physics_check physics_check.cc)
+set_target_properties(physics_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(physics_check PRIVATE dualhex::physics)
+
+# The controller alone: Eigen and dualhex::controller (and dualhex::physics), no MuJoCo.
 add_executable(allocation_check allocation_check.cc)
 set_target_properties(allocation_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(allocation_check PRIVATE dualhex::controller)

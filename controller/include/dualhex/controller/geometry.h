@@ -12,11 +12,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "dualhex/physics/types.h"
+
 namespace dualhex::control {
 
-using Vec2 = Eigen::Vector2d;
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+// The same types as the plant models' (physics/types.h).
+using physics::Vec2;
+using physics::Vec3;
+using physics::Mat3;
 
 // One tilting frame: where it sits on the fuselage and where its three rotors are.
 struct FrameGeometry {
@@ -32,7 +35,7 @@ struct VehicleParams {
   Mat3 J_B = Mat3::Zero();                // kg m^2, composite inertia at zero tilt
   double gravity_m_s2 = 9.8;              // m/s^2
   FrameGeometry top, bottom;
-  // The rotor's constants: default_vehicle_params() sets them from propulsion_data.h.
+  // The rotor's constants: default_vehicle_params() sets them from physics/propulsion_data.h.
   double kappa_m = 0.0;                   // m, drag-to-thrust ratio C_T / C_L
   double C_L = 0.0;                       // N s^2 / rad^2, thrust f = C_L w^2
   double omega_max_rad_s = 0.0;           // rad/s, rotor speed at full command

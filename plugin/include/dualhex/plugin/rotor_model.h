@@ -1,5 +1,5 @@
 // One rotor with its motor and ESC (pure functions; RotorSet calls them inside the step).
-// The physics is control/propulsion.h's: I_r dw/dt = K_t i - tau_loss(w) - Q(w), Q = kappa T.
+// The physics is physics/propulsion.h's: I_r dw/dt = K_t i - tau_loss(w) - Q(w), Q = kappa T.
 //
 // ESC (DShot, speed-governed: the command u in [0, 1] asks for w_ref = u w_max):
 //   speed loop   i_req = K_p (w_ref - w) + x_I,  dx_I/dt = K_i (w_ref - w)
@@ -18,18 +18,18 @@
 //   v = u v_bat, with the same current limit and braking rule.
 #pragma once
 
-#include "dualhex/controller/propulsion.h"
+#include "dualhex/physics/propulsion.h"
 
 namespace dualhex::plugin {
 
 // Every value comes from the instance's config; default_rotor_config() (rotor_set.h) has the
-// data set's (controller/propulsion_data.h).
+// data set's (physics/propulsion_data.h).
 struct RotorParams {
   double C_L = 0.0;                   // N s^2, thrust T = C_L w^2
   double kappa_m = 0.0;               // m, Q = kappa T; signed drag torque along the axis is -spin Q
   double spin = 1.0;                  // +1: spins counter-clockwise seen from above (+z of its frame)
   double omega_max_rad_s = 0.0;       // the ESC's full-scale speed command (u = 1)
-  control::MotorConstants motor;      // Kv, R, I_0, current limit
+  physics::MotorConstants motor;      // Kv, R, I_0, current limit
   double inertia_kgm2 = 0.0;          // bell + prop, about the spin axis
   double prop_inertia_kgm2 = 0.0;     // the prop's share: gone with the prop
   double tau_esc_s = 0.006;           // speed loop time constant (0: open loop)

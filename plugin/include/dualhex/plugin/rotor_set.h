@@ -104,7 +104,7 @@ constexpr int kPropulsionStateDoubles = sizeof(PropulsionState) / sizeof(double)
 struct RotorConfig {
   RotorParams nominal;               // kappa and spin come from each gear
   bool gyroscopic = true;
-  control::BatteryConstants battery;
+  physics::BatteryConstants battery;
   double battery_initial_soc = 1.0;
   int motor_pole_pairs = 7;
   double command_latency_s = 0.001;  // one control period: measurement to command (DShot600 frame + ESC ~30 us on top)

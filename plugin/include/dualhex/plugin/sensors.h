@@ -20,18 +20,18 @@
 
 #include "dualhex/controller/digital_filter.h"
 #include "dualhex/controller/estimator.h"
-#include "dualhex/controller/random.h"
+#include "dualhex/physics/random.h"
 #include "dualhex/plugin/imu_vibration.h"
 
 namespace dualhex::plugin {
 
 // ---------------------------------------------------------------------------------------
-// Random numbers: controller/random.h (one implementation for sensors, telemetry and wind).
-using control::RngState;
-using control::rng_next;
-using control::rng_normal;
-using control::rng_seed;
-using control::rng_uniform;
+// Random numbers: physics/random.h (one implementation for sensors, telemetry and wind).
+using physics::RngState;
+using physics::rng_next;
+using physics::rng_normal;
+using physics::rng_seed;
+using physics::rng_uniform;
 
 // ---------------------------------------------------------------------------------------
 // Parameters (immutable, from the scenario).

@@ -1,6 +1,6 @@
 // The air around the dual-frame vehicle inside MuJoCo's step (issue 14): the wind, the
-// rotors' aerodynamics and the airframe's drag, from the models of control/aerodynamics.h and
-// control/wind.h. Every effect is a switch (config keys aero.*, the scenarios' <aerodynamics>).
+// rotors' aerodynamics and the airframe's drag, from the models of physics/aerodynamics.h and
+// physics/wind.h. Every effect is a switch (config keys aero.*, the scenarios' <aerodynamics>).
 //
 // Per step, in the PASSIVE compute (velocity stage done), before the rotors are solved:
 //   wind       the wind at the vehicle (mean + Dryden turbulence + gusts), one velocity for the
@@ -13,7 +13,7 @@
 //              drag torque scales with it (the models' torque factor is the thrust factor);
 //   forces     each rotor's in-plane drag (H-force) at its site, the fuselage's and frames'
 //              bluff-body drag at their centres of mass, into qfrc_passive.
-// In advance, the turbulence filters step once (Euler-free: control/wind.h's discretisation).
+// In advance, the turbulence filters step once (Euler-free: physics/wind.h's discretisation).
 // The evolving part (the turbulence filters and their RNG) and this instant's values are
 // AeroState, in plugin_state.
 #pragma once
@@ -22,7 +22,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "dualhex/controller/wind.h"
+#include "dualhex/physics/wind.h"
 #include "dualhex/plugin/plugin_config.h"
 #include "dualhex/plugin/rotor_set.h"
 #include "dualhex/plugin/vehicle_model.h"
@@ -36,13 +36,13 @@ struct AeroConfig {
   bool ground_effect = true;  // per rotor, above the floor plane z = ground_height_m
   bool airframe_drag = true;  // fuselage and frames
   double ground_height_m = 0.0;
-  control::WindSettings wind;  // mean and turbulence from config keys; gusts from C++ (the runner)
+  physics::WindSettings wind;  // mean and turbulence from config keys; gusts from C++ (the runner)
 };
 bool read_aero_config(ConfigReader& config, AeroConfig* out);
 
 // What evolves: the turbulence (plugin_state).
 struct AeroState {
-  control::WindState wind;
+  physics::WindState wind;
 };
 // This instant (derived, in the plugin object): the slipstreams' factors, the wind, the force,
 // and what the turbulence's next step reads (taken at the step's first evaluation).
@@ -62,7 +62,7 @@ class VehicleAero {
   const AeroConfig& config() const { return config_; }
   // Replaces the wind (the runner's <wind> and <gust>s); the turbulence restarts from its seed
   // at the next reset.
-  void set_wind(const control::WindSettings& wind) { config_.wind = wind; }
+  void set_wind(const physics::WindSettings& wind) { config_.wind = wind; }
   void set_config(const AeroConfig& config) { config_ = config; }
 
   void reset(AeroState* as) const;

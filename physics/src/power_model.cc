@@ -1,8 +1,8 @@
-#include "dualhex/controller/power_model.h"
+#include "dualhex/physics/power_model.h"
 
 #include <cmath>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 double PowerModel::disc_area_m2() const { return M_PI * 0.25 * prop.diameter_m * prop.diameter_m; }
 
@@ -62,4 +62,4 @@ double endurance_s(const PowerModel& pm, double mean_power_W) {
   return mean_power_W > 0.0 ? pm.usable_energy_J(mean_power_W) / mean_power_W : 0.0;
 }
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

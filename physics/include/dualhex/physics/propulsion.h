@@ -20,7 +20,7 @@
 
 #include <array>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 struct PropConstants {
   double diameter_m = 0.0;
@@ -81,4 +81,4 @@ double battery_terminal_V(const BatteryConstants& b, double soc, double power_W)
 // voltage: C integral v_oc dsoc, positive from a higher to a lower charge.
 double battery_energy_J(const BatteryConstants& b, double soc_from, double soc_to);
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -27,9 +27,9 @@
 
 #include <array>
 
-#include "dualhex/controller/propulsion.h"
+#include "dualhex/physics/propulsion.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 struct PropTestRow {
   double rpm, C_T, C_P;
@@ -74,4 +74,4 @@ const PropulsionDataSet& propulsion_data();
 
 inline constexpr double kFullScaleThrustN = 2.6;  // N, the thrust of the full-scale command
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -1,4 +1,4 @@
-#include "dualhex/controller/aerodynamics.h"
+#include "dualhex/physics/aerodynamics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <cstring>
 #include <limits>
 
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -537,4 +537,4 @@ AirframeDrag airframe_drag_areas() {
   return a;
 }
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

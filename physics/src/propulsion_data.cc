@@ -1,8 +1,8 @@
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion_data.h"
 
 #include <cmath>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 PropConstants apc_4_2x4_prop() {
   PropConstants p;
@@ -54,4 +54,4 @@ const PropulsionDataSet& propulsion_data() {
   return data;
 }
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

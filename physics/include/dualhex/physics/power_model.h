@@ -22,10 +22,10 @@
 // and its reason: docs/efficiency.md.
 #pragma once
 
-#include "dualhex/controller/propulsion.h"
-#include "dualhex/controller/propulsion_data.h"
+#include "dualhex/physics/propulsion.h"
+#include "dualhex/physics/propulsion_data.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 struct PowerModel {
   PropConstants prop = propulsion_data().prop;          // APC 4.2x4, UIUC static data
@@ -71,4 +71,4 @@ double motor_efficiency(const PowerModel& pm, double thrust_N);
 // Endurance (s) at a mean battery power (W), soc_full to soc_empty; 0 for a non-positive power.
 double endurance_s(const PowerModel& pm, double mean_power_W);
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -49,10 +49,10 @@
 #include <array>
 #include <cstdint>
 
-#include "dualhex/controller/geometry.h"
-#include "dualhex/controller/random.h"
+#include "dualhex/physics/types.h"
+#include "dualhex/physics/random.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 enum class Turbulence { kNone = 0, kLight = 1, kModerate = 2, kSevere = 3 };
 
@@ -137,4 +137,4 @@ double dryden_convection_speed(const DrydenScales& sc, double airspeed_m_s);
 // returned for omega < 0). Units (m/s)^2 / (rad/s). Other axes: 0.
 double dryden_psd(int axis, const DrydenScales& sc, double airspeed_m_s, double omega_rad_s);
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 struct RngState {
   double w[8] = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -17,4 +17,4 @@ std::uint64_t rng_next(RngState& s);
 double rng_uniform(RngState& s);   // in (0, 1)
 double rng_normal(RngState& s);    // N(0, 1)
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

@@ -54,9 +54,9 @@
 // loss below is the momentum / blade-element model, not a fit to measurements.
 #pragma once
 
-#include "dualhex/controller/geometry.h"
+#include "dualhex/physics/types.h"
 
-namespace dualhex::control {
+namespace dualhex::physics {
 
 // ---------------------------------------------------------------------------------------------
 // Momentum theory [L ch. 2]: hover induced velocity at thrust T for a disc of radius R,
@@ -261,4 +261,4 @@ struct AirframeDrag {
 };
 AirframeDrag airframe_drag_areas();
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

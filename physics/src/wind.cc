@@ -8,12 +8,12 @@
 //   v, w: H(s)   = sigma sqrt(T) (1 + sqrt(3) T s) / (1 + T s)^2             (second order)
 // ([8785C] 3.7 / [1797] 4.9.2, Dryden form). Each is realised with normalised states and
 // discretised exactly in its own function below (dryden_u_step, dryden_vw_step).
-#include "dualhex/controller/wind.h"
+#include "dualhex/physics/wind.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -214,4 +214,4 @@ Vec3 wind_velocity_W(const WindSettings& s, const WindState& st, double t_s) {
   return v;
 }
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

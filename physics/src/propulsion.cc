@@ -1,9 +1,9 @@
-#include "dualhex/controller/propulsion.h"
+#include "dualhex/physics/propulsion.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 namespace {
 constexpr double kTwoPi = 2.0 * M_PI;
 }
@@ -73,4 +73,4 @@ double battery_energy_J(const BatteryConstants& b, double soc_from, double soc_t
   return (soc_from >= soc_to ? 1.0 : -1.0) * sum * b.capacity_Ah * 3600.0;
 }
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics

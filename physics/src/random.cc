@@ -1,8 +1,8 @@
-#include "dualhex/controller/random.h"
+#include "dualhex/physics/random.h"
 
 #include <cmath>
 
-namespace dualhex::control {
+namespace dualhex::physics {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
@@ -52,4 +52,4 @@ double rng_normal(RngState& s) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
-}  // namespace dualhex::control
+}  // namespace dualhex::physics
