@@ -76,7 +76,8 @@ add_test(NAME python_hover_key
          COMMAND ${DUALHEX_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_hover_key.py
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(python_hover_key PROPERTIES ENVIRONMENT "${DUALHEX_PYTHON_TEST_ENV}" TIMEOUT 120 LABELS python)
-set(DUALHEX_ISSUE24_TESTS feedforward)
+# test_integrators.py: the circle under Euler and RK4 against the step-converged flight.
+set(DUALHEX_ISSUE24_TESTS feedforward integrators)
 if(TARGET dualhex_core)
   list(APPEND DUALHEX_ISSUE24_TESTS readme_samples)
 endif()
