@@ -12,6 +12,10 @@
   <!-- inertiafromgeom="false": only the explicit <inertial> elements carry mass, so the
        visual geoms and landing gear add nothing to m and J. -->
   <compiler angle="degree" inertiafromgeom="false" coordinate="local"/>
+  <!-- The vehicle's own step, so that this file compiles alone at the rate its loops run at
+       (frame_rate 1000 Hz needs timestep <= 1 ms; the plugin rejects a faster loop). A scene
+       that includes it may set another; MjSpec.attach takes the parent's. -->
+  <option timestep="0.001"/>
 
   <!-- The vehicle's engine plugin: every setting is a config key (plugin/README.md has the
        table with units, defaults and ranges; the values here are the defaults, written out).

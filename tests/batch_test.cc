@@ -292,7 +292,13 @@ TEST(ModelCache, CopiesEqualAFreshCompile) {
     EXPECT_EQ(std::memcmp(m->buffer, fresh->buffer, static_cast<size_t>(fresh->nbuffer)), 0) << "load " << k;
     mj_deleteModel(m);
   }
-  mjModel* coarse = cache.load(scene, 0.002, &error);
+  // Compiled at each timestep (the plugin's delay lines are sized from it): at 2 ms the 1 kHz
+  // frame loop of the file is refused, naming the key; with the loops at 500 Hz it compiles.
+  EXPECT_EQ(cache.load(scene, 0.002, &error), nullptr);
+  EXPECT_NE(error.find("config key 'frame_rate' = 1000 is out of range; allowed: (0, 500] Hz"), std::string::npos)
+      << error;
+  error.clear();
+  mjModel* coarse = cache.load(scene, 0.002, &error, {{"frame_rate", "500"}});
   ASSERT_NE(coarse, nullptr) << error;
   EXPECT_EQ(coarse->opt.timestep, 0.002);
   mj_deleteModel(coarse);

@@ -1686,7 +1686,7 @@ TEST(PluginStages, ResetStatePrimesTheEscsFromAct) {
 // its own elements, and VehiclePlugin::of finds it by id or by its prefixed name.
 TEST(PluginMultiVehicle, EachInstanceFindsItsOwnVehicle) {
   const std::string world =
-      "<mujoco><asset><model name=\"hex\" file=\"dualhex.xml\"/></asset><worldbody>"
+      "<mujoco><option timestep=\"0.001\"/><asset><model name=\"hex\" file=\"dualhex.xml\"/></asset><worldbody>"
       "<frame pos=\"0 0 0\"><attach model=\"hex\" prefix=\"a/\"/></frame>"
       "<frame pos=\"2 0 0\"><attach model=\"hex\" prefix=\"b/\"/></frame></worldbody></mujoco>";
   ModelPtr m = LoadModelFromString(world, "world.xml", {{"dualhex.xml", ReadSourceFile("models/dualhex.xml")}});

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <Eigen/Geometry>
@@ -26,8 +27,20 @@ std::unique_ptr<Simulation> Simulation::create(const Scenario& sc, VehicleVarian
   std::unique_ptr<Simulation> s(new Simulation());
   s->sc_ = sc;
   s->variant_ = variant;
-  s->m_ = models ? models->load(sc.model_path, sc.timestep_s, error, sc.plugin_config)
-                 : load_model(sc.model_path, sc.timestep_s, error, sc.plugin_config);
+  // The instance is compiled with the loop rates of the controller the scenario flies (unless
+  // --config names them): the plugin rejects config rates above the physics rate, and the
+  // scenario's own were checked against its timestep when it was parsed.
+  std::map<std::string, std::string> config = sc.plugin_config;
+  const std::pair<const char*, double> rates[3] = {{"position_rate", sc.controller.position_rate_hz},
+                                                   {"attitude_rate", sc.controller.attitude_rate_hz},
+                                                   {"frame_rate", sc.controller.frame_rate_hz}};
+  for (const auto& [key, hz] : rates) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", hz);
+    config.emplace(key, text);
+  }
+  s->m_ = models ? models->load(sc.model_path, sc.timestep_s, error, config)
+                 : load_model(sc.model_path, sc.timestep_s, error, config);
   if (!s->m_) return nullptr;
   std::string why;
   // The controller gets the nominal vehicle, read from an mjData made before any imperfection

@@ -1,6 +1,7 @@
 #include "dualhex/plugin/vehicle_plugin.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <Eigen/Geometry>
@@ -16,6 +17,12 @@
 namespace dualhex::plugin {
 namespace {
 using control::Vec3;
+
+std::string format_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
 
 template <class T>
 T load(const mjtNum* src) {
@@ -76,6 +83,15 @@ std::unique_ptr<VehiclePlugin> VehiclePlugin::create(const mjModel* m, mjData* s
       if (ok && !std::isnan(v)) f.set(sensor_config, k, v * f.to_si);
     }
   }
+  // A loop cannot run faster than the physics it is stepped by.
+  const double physics_hz = 1.0 / m->opt.timestep;
+  const std::pair<const char*, double> rates[3] = {{"position_rate", settings.position_rate_hz},
+                                                   {"attitude_rate", settings.attitude_rate_hz},
+                                                   {"frame_rate", settings.frame_rate_hz}};
+  for (const auto& [key, hz] : rates)
+    if (config.ok() && hz * m->opt.timestep > 1.0 + 1e-9)
+      config.reject(key, "(0, " + format_number(physics_hz) + "] Hz (at most one tick per physics step: timestep " +
+                             format_number(m->opt.timestep) + " s)");
   if (!config.ok()) {
     *error = config.error();
     return nullptr;

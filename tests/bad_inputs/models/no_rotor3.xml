@@ -14,6 +14,10 @@
   <!-- inertiafromgeom="false": only the explicit <inertial> elements carry mass, so the
        visual geoms and landing gear add nothing to m and J. -->
   <compiler angle="degree" inertiafromgeom="false" coordinate="local"/>
+  <!-- The vehicle's own step, so that this file compiles alone at the rate its loops run at
+       (frame_rate 1000 Hz needs timestep <= 1 ms; the plugin rejects a faster loop). A scene
+       that includes it may set another; MjSpec.attach takes the parent's. -->
+  <option timestep="0.001"/>
 
   <!-- The vehicle's engine plugin: every setting is a config key (plugin/README.md has the
        table with units, defaults and ranges; the values here are the defaults, written out).
@@ -38,9 +42,9 @@
         <config key="motor_no_load_current" value="1.0"/>
         <config key="motor_no_load_voltage" value="10"/>
         <config key="motor_pole_pairs" value="7"/>
-        <config key="current_limit" value="30"/>
+        <config key="current_limit" value="45"/>
         <config key="active_braking" value="true"/>
-        <config key="command_latency" value="0"/>
+        <config key="command_latency" value="0.001"/>
         <config key="telemetry_latency" value="0.001"/>
         <config key="telemetry_jitter" value="0.5"/>
         <config key="battery_cells" value="3"/>
@@ -49,6 +53,19 @@
         <config key="battery_cell_ocv" value="2.654000 3.674569 3.725029 3.747692 3.772878 3.803362 3.841094 3.887992 3.945979 4.016975 4.102900"/>
         <config key="battery_soc" value="1"/>
         <config key="gyroscopic" value="true"/>
+        <!-- The air (issue 14; plugin/README.md "Aerodynamics and wind"): each effect a switch,
+             the floor plane's height for the ground effect, and the wind (mean m/s in world
+             axes, Dryden turbulence none/light/moderate/severe, its seed). Gusts come from the
+             scenarios' <gust> (or C++). -->
+        <config key="aero.interference" value="true"/>
+        <config key="aero.rotor_drag" value="true"/>
+        <config key="aero.inflow" value="true"/>
+        <config key="aero.ground_effect" value="true"/>
+        <config key="aero.airframe_drag" value="true"/>
+        <config key="aero.ground_height" value="0"/>
+        <config key="wind.mean" value="0 0 0"/>
+        <config key="wind.turbulence" value="none"/>
+        <config key="wind.seed" value="1"/>
         <!-- Controller loop rates (Hz): position, attitude and allocation, frames and mixers. -->
         <config key="position_rate" value="200"/>
         <config key="attitude_rate" value="500"/>
@@ -169,6 +186,20 @@
         <geom name="prop6" class="dualhex_prop_bottom" pos="-0.06 -0.1039230484541326 0.02"/>
       </body>
     </body>
+
+    <!-- Reference pose (moved by the plugin / runner through d->mocap_pos, mocap_quat), the
+         vehicle's own: attached under a prefix (MjSpec.attach), it comes along as
+         "PREFIX/reference". Ghost only: no collision, no mass, group 2, alpha 0.3. -->
+    <body name="reference" mocap="true" pos="0 0 0.31">
+      <geom name="reference_tube" type="capsule" fromto="0 0 -0.2 0 0 0.2" size="0.012"
+            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
+      <geom name="reference_top" type="cylinder" pos="0 0 0.2" size="0.17 0.002"
+            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
+      <geom name="reference_bottom" type="cylinder" pos="0 0 -0.2" size="0.17 0.002"
+            contype="0" conaffinity="0" group="2" rgba="0.2 0.9 0.3 0.3"/>
+      <geom name="reference_x" type="capsule" fromto="0 0 0 0.15 0 0" size="0.004"
+            contype="0" conaffinity="0" group="2" rgba="0.9 0.2 0.2 0.3"/>
+    </body>
   </worldbody>
 
   <!-- Rotors: actuators of the plugin instance. ctrl u in [0,1] = ESC command (external
@@ -208,5 +239,6 @@
     <plugin name="estimate_velocity" instance="dualhex"/>
     <plugin name="estimate_attitude" instance="dualhex"/>
     <plugin name="estimate_tilts" instance="dualhex"/>
+    <plugin name="controller_status" instance="dualhex"/>
   </sensor>
 </mujoco>
