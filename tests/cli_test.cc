@@ -81,7 +81,7 @@ TEST(CliBadInput, EveryCorpusFileExitsTwoAndWritesNothing) {
       fs::remove_all(out);
     }
   }
-  EXPECT_GE(files, 61);  // the corpus: 50 scenario files + 11 model variants
+  EXPECT_GE(files, 62);  // the corpus: 50 scenario files + 12 model variants
 }
 
 // A model the plugin refuses: the reason once in stderr (issue 24 item 8; MuJoCo used to
@@ -128,6 +128,7 @@ TEST(CliBadInput, UsageErrorsExitTwo) {
       kSim + " batch " + circle + " --out /tmp/x -j 0",
       kSim + " batch " + circle + " --out /tmp/x --shard 3/2",
       kSim + " merge /nonexistent --out /tmp/x",
+      kSim + " run " + circle + " --out /tmp/x --config tau_esc=",  // an empty value would fly the default
       kRender,
       kRender + " " + circle,                          // no -o
       kRender + " " + circle + " -o /tmp/x.mp4 --preset ultra",

@@ -1,5 +1,7 @@
 #include "runner/plugin_config_edit.h"
 
+#include <string>
+
 #include <tinyxml2.h>
 
 #include <filesystem>
@@ -68,6 +70,18 @@ bool add_plugin_config_to_vfs(const std::string& model_path, const std::map<std:
     return false;
   }
   XMLElement* inst = vehicle_instance(doc);
+  // MuJoCo compiles value="" to the same bytes as an absent key, so the plugin cannot see it:
+  // a value left empty by mistake would silently fly the default. Said here, where the file is read.
+  for (XMLElement* c = inst->FirstChildElement("config"); c; c = c->NextSiblingElement("config")) {
+    const char* key = c->Attribute("key");
+    const char* value = c->Attribute("value");
+    if (key && value && std::string(value).find_first_not_of(" \t\r\n") == std::string::npos && !config.count(key)) {
+      *error = (top.parent_path() / name).string() + ":" + std::to_string(c->GetLineNum()) + ": config key '" + key +
+               "' has an empty value; allowed: the value (plugin/README.md lists each key's range), or no "
+               "<config> element for the default";
+      return false;
+    }
+  }
   for (const auto& [key, value] : config) {
     XMLElement* entry = nullptr;
     for (XMLElement* c = inst->FirstChildElement("config"); c && !entry; c = c->NextSiblingElement("config"))

@@ -638,7 +638,12 @@ bool override_plugin_config(const std::string& g, Scenario* sc, std::string* err
     *error = "not KEY=VALUE with a config KEY of letters, digits, '.' and '_'; allowed: the keys of plugin/README.md";
     return false;
   }
-  sc->plugin_config[key] = trim(g.substr(eq + 1));
+  const std::string value = trim(g.substr(eq + 1));
+  if (value.empty()) {
+    *error = "'" + key + "' has an empty value; allowed: KEY=VALUE with the value (plugin/README.md lists each key's range)";
+    return false;
+  }
+  sc->plugin_config[key] = value;
   return true;
 }
 

@@ -28,6 +28,8 @@ VARIANTS = {
                            [('<config key="tau_esc" value="0.006"/>', '<config key="tau_escc" value="0.006"/>')]),
     "negative_rotor_inertia": ("config rotor_inertia -4e-6", [config("rotor_inertia", "3.24e-6", "-4e-6")]),
     "unlimited_hinges": ('limited="false"', [('<joint limited="true"', '<joint limited="false"')]),
+    "empty_config_value": ("config tau_esc empty, which MuJoCo would take as absent",
+                           [config("tau_esc", "0.006", "")]),
     "zero_thrust_coefficient": ("config thrust_coefficient 0",
                                 [config("thrust_coefficient", "5.221570012628015e-7", "0")]),
 }
