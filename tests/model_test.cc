@@ -7,12 +7,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "dualhex/plugin/engine_plugin.h"
+#include "dualhex/plugin/imperfections.h"
+#include "dualhex/plugin/vehicle_plugin.h"
 #include "propulsion_config_check.h"
 #include "test_util.h"
 
@@ -428,3 +431,56 @@ TEST(DualhexModel, StandsOnItsFeet) {
 }
 
 }  // namespace
+
+// --- Imperfections that exist (issue 25 item 4) ----------------------------------------------
+// MuJoCo's compiler decides whether principal moments are a body's: a one-body model with them.
+bool CompilerAcceptsInertia(const Eigen::Vector3d& I) {
+  char xml[512];
+  std::snprintf(xml, sizeof xml,
+                "<mujoco><worldbody><body><freejoint/><inertial pos=\"0 0 0\" mass=\"0.1\" diaginertia=\"%.17g %.17g "
+                "%.17g\"/></body></worldbody></mujoco>",
+                I.x(), I.y(), I.z());
+  char err[1000] = "";
+  mjSpec* spec = mj_parseXMLString(xml, nullptr, err, sizeof err);
+  if (!spec) return false;
+  mjModel* m = mj_compile(spec, nullptr);
+  const bool ok = m != nullptr;
+  if (m) mj_deleteModel(m);
+  mj_deleteSpec(spec);
+  return ok;
+}
+
+TEST(Imperfections, EveryPerturbedBodyIsOneThatExists) {
+  namespace plugin = dualhex::plugin;
+  ModelPtr m = LoadModel(dualhex::test::SourcePath("models/scene.xml"));
+  ASSERT_NE(m, nullptr);
+  DataPtr d = MakeData(m.get());
+  const plugin::VehicleModel v = plugin::VehiclePlugin::of(m.get(), d.get())->vehicle();
+  const Eigen::Vector3d frame0(m->body_inertia[3 * v.top.body], m->body_inertia[3 * v.top.body + 1],
+                               m->body_inertia[3 * v.top.body + 2]);
+  // Known answers: unit scales change nothing, a uniform scale k scales every moment by k.
+  EXPECT_LT((plugin::spread_scaled_inertia(frame0, Eigen::Vector3d::Ones()) - frame0).norm(), 1e-18);
+  EXPECT_LT((plugin::spread_scaled_inertia(frame0, Eigen::Vector3d::Constant(1.3)) - 1.3 * frame0).norm(), 1e-18);
+  // The documented imperfect vehicle: every body of it passes MuJoCo's own compiler rules.
+  std::string error;
+  ASSERT_TRUE(plugin::apply_model_imperfections(m.get(), v, plugin::imperfect_vehicle(), &error)) << error;
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_rootid[b] != v.fuselage_body) continue;
+    const Eigen::Vector3d I(m->body_inertia[3 * b], m->body_inertia[3 * b + 1], m->body_inertia[3 * b + 2]);
+    EXPECT_TRUE(plugin::physical_inertia(I)) << mj_id2name(m.get(), mjOBJ_BODY, b) << ": " << I.transpose();
+    EXPECT_TRUE(CompilerAcceptsInertia(I)) << mj_id2name(m.get(), mjOBJ_BODY, b) << ": " << I.transpose();
+  }
+  // Teeth: the old rule (each principal moment scaled on its own) gave the top frame
+  // (5.4, 3.825, 9.68)e-4, which MuJoCo's compiler refuses (A + B < C), and so does the check.
+  const Eigen::Vector3d old = frame0.cwiseProduct(plugin::imperfect_vehicle().frame_inertia_scale[0]);
+  EXPECT_FALSE(CompilerAcceptsInertia(old)) << old.transpose();
+  EXPECT_FALSE(plugin::physical_inertia(old)) << old.transpose();
+  // Any positive spread scales give a body that exists: 2000 draws over [0.2, 5] per axis.
+  std::srand(25);
+  for (int n = 0; n < 2000; ++n) {
+    Eigen::Vector3d s;
+    for (int k = 0; k < 3; ++k) s[k] = 0.2 + 4.8 * std::rand() / static_cast<double>(RAND_MAX);
+    const Eigen::Vector3d I = plugin::spread_scaled_inertia(frame0, s);
+    ASSERT_TRUE(plugin::physical_inertia(I)) << "scales " << s.transpose() << ": " << I.transpose();
+  }
+}

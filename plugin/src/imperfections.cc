@@ -18,6 +18,19 @@ Imperfections imperfect_vehicle() {
   return imp;
 }
 
+control::Vec3 spread_scaled_inertia(const control::Vec3& I, const control::Vec3& scale) {
+  const control::Vec3 S(0.5 * (I.y() + I.z() - I.x()), 0.5 * (I.x() + I.z() - I.y()), 0.5 * (I.x() + I.y() - I.z()));
+  const control::Vec3 s = S.cwiseProduct(scale);
+  return control::Vec3(s.y() + s.z(), s.x() + s.z(), s.x() + s.y());
+}
+
+bool physical_inertia(const control::Vec3& I) {
+  // MuJoCo's compiler (user_objects.cc) refuses A + B < C (1 + mjEPS); the same margin here.
+  const double eps = 1e-10;
+  return I.minCoeff() > 0.0 && I.x() + I.y() >= I.z() * (1.0 - eps) && I.x() + I.z() >= I.y() * (1.0 - eps) &&
+         I.y() + I.z() >= I.x() * (1.0 - eps);
+}
+
 bool check_imperfections(const Imperfections& imp, std::string* error) {
   for (int i = 0; i < 6; ++i) {
     const double scales[4] = {imp.C_L_scale[i], imp.C_T_scale[i], imp.motor_tau_scale[i], imp.rotor_inertia_scale[i]};
@@ -83,12 +96,26 @@ bool apply_model_imperfections(mjModel* m, const VehicleModel& v, const Imperfec
   // there), and body_inertia is along the principal axes (body_iquat), here the frame's own.
   for (int f = 0; f < 2; ++f) {
     const FrameIds& frame = v.frame(f);
+    double* I = m->body_inertia + 3 * frame.body;
+    const control::Vec3 scaled = spread_scaled_inertia(control::Vec3(I[0], I[1], I[2]), imp.frame_inertia_scale[f]);
     for (int k = 0; k < 3; ++k) {
       m->body_ipos[3 * frame.body + k] += imp.frame_com_offset_m[f][k];
-      m->body_inertia[3 * frame.body + k] *= imp.frame_inertia_scale[f][k];
+      I[k] = scaled[k];
     }
     m->dof_frictionloss[frame.roll_dof] += imp.hinge_friction_Nm;
     m->dof_frictionloss[frame.pitch_dof] += imp.hinge_friction_Nm;
+  }
+  // Every perturbed body must still be one that exists (the compiler checked the nominal ones).
+  for (int body = 1; body < m->nbody; ++body) {
+    if (m->body_rootid[body] != b) continue;
+    const control::Vec3 I(m->body_inertia[3 * body], m->body_inertia[3 * body + 1], m->body_inertia[3 * body + 2]);
+    if (!physical_inertia(I)) {
+      const char* name = mj_id2name(m, mjOBJ_BODY, body);
+      *error = "imperfections give body '" + std::string(name ? name : "?") + "' principal inertia (" +
+               std::to_string(I.x()) + ", " + std::to_string(I.y()) + ", " + std::to_string(I.z()) +
+               ") kg m^2, which no body has; allowed: positive, each at most the sum of the other two";
+      return false;
+    }
   }
   // Masses and centres of mass feed derived constants (body_subtreemass, which mj_comPos
   // divides by, the constraint solver's inverse weights, and body_sameframe: without its
