@@ -30,10 +30,10 @@ Checks, each failing with exit 1 and the check named:
 """
 
 import importlib.metadata
+import importlib.util
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import time
@@ -227,20 +227,18 @@ def check_viewer(dualhex):
                         "print(m.nu, m.nkey)", scene], capture_output=True, text=True, timeout=60)
     if r.returncode != 0:
         fail(f"mujoco.viewer's loader cannot load {scene}:\n{r.stderr}")
-    xvfb = shutil.which("Xvfb")
-    if xvfb is None:
-        fail("Xvfb not found (Debian's xvfb: scripts/setup.sh installs it)")
-    read, write = os.pipe()
-    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    os.close(write)
-    with os.fdopen(read) as f:
-        number = f.readline().strip()
-    if not number:
-        server.kill()
-        fail("Xvfb did not start")
+    # tests/xvfb_display.py, by path: this script runs in the wheel's fresh environment.
+    spec = importlib.util.spec_from_file_location(
+        "xvfb_display", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "xvfb_display.py"))
+    xvfb_display = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(xvfb_display)
     try:
-        env = dict(os.environ, DISPLAY=f":{number}")
+        display = xvfb_display.virtual_display()
+        name = display.__enter__()
+    except RuntimeError as e:
+        fail(str(e))
+    try:
+        env = dict(os.environ, DISPLAY=name)
         cmd = [sys.executable, "-m", "mujoco.viewer", f"--mjcf={scene}"]
         viewer = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         seconds = 8.0
@@ -253,8 +251,7 @@ def check_viewer(dualhex):
             viewer.kill()
             out, err = viewer.communicate()
     finally:
-        server.terminate()
-        server.wait(timeout=10)
+        display.__exit__(None, None, None)
     bad = [w for w in ("Traceback", "Error", "Failed to load mujoco plugin", "not found") if w in err]
     if not alive or bad:
         fail(f"`{' '.join(cmd)}` {'exited ' + str(viewer.returncode) if not alive else 'wrote ' + str(bad)} "

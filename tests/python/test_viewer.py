@@ -13,8 +13,8 @@
 import csv
 import os
 import re
-import shutil
 import subprocess
+import sys
 
 import mujoco
 import numpy as np
@@ -24,6 +24,9 @@ from PIL import Image
 import dualhex
 from dualhex import viewer
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import xvfb_display  # noqa: E402  (tests/xvfb_display.py)
+
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCENARIOS = os.path.join(REPO, "scenarios")
 VIEW = os.path.join(REPO, "scripts", "view.sh")
@@ -31,22 +34,11 @@ VIEW = os.path.join(REPO, "scripts", "view.sh")
 
 @pytest.fixture(scope="module")
 def xvfb():
-    exe = shutil.which("Xvfb")
-    if exe is None:
-        pytest.fail("Xvfb not found: scripts/setup.sh installs Debian's xvfb", pytrace=False)
-    read, write = os.pipe()
-    # -displayfd: Xvfb picks a free display number and writes it to the pipe when it is ready.
-    proc = subprocess.Popen([exe, "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    os.close(write)
-    with os.fdopen(read) as f:
-        number = f.readline().strip()
-    if not number:
-        proc.kill()
-        pytest.fail(f"Xvfb did not start: {proc.stderr.read().decode(errors='replace')}", pytrace=False)
-    yield f":{number}"
-    proc.terminate()
-    proc.wait(timeout=10)
+    try:
+        with xvfb_display.virtual_display() as display:
+            yield display
+    except RuntimeError as e:
+        pytest.fail(str(e), pytrace=False)
 
 
 def screenshot(display, tmp_path, scenario, seconds):
