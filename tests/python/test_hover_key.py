@@ -19,7 +19,10 @@ if not LIB or not os.path.isfile(LIB):
 mujoco.mj_loadPluginLibrary(os.path.abspath(LIB))
 
 SCENE = os.path.join(os.path.dirname(__file__), "..", "..", "models", "scene.xml")
-HOLD_M = 2e-3  # the key's promise: within 2 mm of its position for 2 s
+# The key's promise is 2 mm over 2 s (issue 24); measured 0.056 mm since the first step primes
+# the ESCs from act (2.74 mm before, when they started from a zero integrator): the limit is
+# about 2.7x the measured, so a start transient coming back fails it.
+HOLD_M = 0.15e-3
 DURATION_S = 2.0
 
 
