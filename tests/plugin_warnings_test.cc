@@ -139,6 +139,21 @@ TEST(PluginWarnings, DisabledPassiveFlagsSetAtRunTimeWarnOncePerData) {
 }
 
 // ---------------------------------------------------------------------------------------
+// 3. The reason of a failed init once in mj_loadXML's error.
+
+// A failed init: the reason once (it was twice, after "plugin->init failed for plugin id 0").
+TEST(PluginValidation, InitFailureReasonAppearsOnce) {
+  WarningCollector w;
+  std::string error;
+  ModelPtr m = LoadScene({{"<config key=\"tau_esc\" value=\"0.006\"/>", "<config key=\"tau_esc\" value=\"-0.006\"/>"}},
+                         &error);
+  EXPECT_EQ(m, nullptr);
+  const std::string reason = "config key 'tau_esc' = -0.006 is out of range; allowed: [0, 1] s";
+  EXPECT_EQ(Occurrences(error, reason), 1) << error;
+  EXPECT_EQ(w.count(reason), 0);
+}
+
+// ---------------------------------------------------------------------------------------
 // 4. Thrust arrows follow the rotors' actuator group, clamped to 0..mjNGROUP-1 like MuJoCo's.
 
 int ThrustArrows(const mjModel* m, mjData* d, const mjvOption& opt) {

@@ -10,8 +10,8 @@
 
 namespace dualhex::runner {
 namespace {
-// The compiler's message on one line: MuJoCo appends the plugin's reason (its mju_warning)
-// after a newline, once per init attempt; keep each line once, joined by "; ".
+// The compiler's message on one line, each line once, joined by "; " (the plugin raises its
+// reason as the error itself; other plugins' warnings MuJoCo may append more than once).
 std::string one_line(const char* text) {
   std::istringstream in(text);
   std::vector<std::string> seen;

@@ -2,6 +2,8 @@
 // forwarding to the object kept in d->plugin_data[instance]. One template serves both.
 #include "dualhex/plugin/engine_plugin.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <iterator>
@@ -88,7 +90,8 @@ template <class P>
 struct Glue {
   static int nstate(const mjModel* m, int instance) { return P::state_size(m, instance); }
 
-  static int init(const mjModel* m, mjData* d, int instance) {
+  // Builds the object into d->plugin_data[instance]; false and the reason in `reason` if not.
+  static bool start(const mjModel* m, mjData* d, int instance, char* reason, size_t size) {
     std::string error;
     std::unique_ptr<P> p;
     try {
@@ -97,14 +100,26 @@ struct Glue {
       error = e.what();
     }
     if (!p) {
-      // MuJoCo turns the -1 into "plugin->init failed"; the warning carries the reason.
-      mju_warning("%s", error.c_str());
-      return -1;
+      std::snprintf(reason, size, "%s", error.c_str());
+      return false;
     }
     p->reset_state(d->plugin_state + m->plugin_stateadr[instance]);
     warn_disabled_passive(m, instance, &p->passive_flags_warned);
     d->plugin_data[instance] = reinterpret_cast<uintptr_t>(p.release());
-    return 0;
+    return true;
+  }
+  // A bad model: the reason is MuJoCo's error itself, so the user reads it once. (A warning
+  // before returning -1 is what MuJoCo asks for, but its compiler then prints that warning
+  // twice after "plugin->init failed for plugin id 0".) mju_error does not return (MuJoCo's
+  // error handlers throw, longjmp or exit), so what mj_initPlugin frees after a -1 is freed
+  // here first: d, and the instances before this one (their destroy callbacks run too).
+  static int init(const mjModel* m, mjData* d, int instance) {
+    char reason[sizeof(mjLogMessage{}.subject)] = "";
+    if (start(m, d, instance, reason, sizeof(reason))) return 0;
+    d->nplugin = instance;  // the instances initialised so far (mj_initPlugin sets d->plugin[i] in order)
+    mj_deleteData(d);
+    mju_error("%s", reason);
+    std::abort();  // an error handler returned: d is gone, so MuJoCo cannot be handed a -1
   }
   static void destroy(mjData* d, int instance) {
     delete object<P>(d, instance);

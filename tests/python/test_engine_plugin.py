@@ -412,7 +412,7 @@ def test_no_global_callbacks():
     ("motor_kv", "fast", "config key 'motor_kv' = \"fast\" is not a number; allowed: (0, 100000] rpm/V"),
     ("mode", "manual", "config key 'mode' = \"manual\"; allowed: internal, external"),
 ])
-def test_bad_config_value(tmp_path, key, value, allowed):
+def test_bad_config_value(tmp_path, capfd, key, value, allowed):
     dst = tmp_path / "models"
     shutil.copytree(MODELS, dst)
     xml = (dst / "dualhex.xml").read_text()
@@ -424,8 +424,11 @@ def test_bad_config_value(tmp_path, key, value, allowed):
         load_scene(str(dst / "scene.xml"))
     msg = str(info.value)
     print(f"\nbad config {key}={value}: {msg!r}")
-    assert "plugin->init failed" in msg
-    assert f"plugin 'dualhex.vehicle', instance 'dualhex': {allowed}" in msg
+    # The reason exactly once in what the user sees: the exception and stderr (it was twice in
+    # the exception, after "plugin->init failed for plugin id 0").
+    seen = msg + capfd.readouterr().err
+    assert seen.count(f"plugin 'dualhex.vehicle', instance 'dualhex': {allowed}") == 1, seen
+    assert seen.count(f"config key '{key}'") == 1, seen
 
 
 def test_plugin_sensors_readable_by_name():
@@ -502,3 +505,24 @@ def test_reference_body_rate_feedforward():
     # Measured on MuJoCo 4.0.1: 0.168 deg with, 6.95 deg without. Bounds at about 3x and 1/2.
     assert np.degrees(with_ff) < 0.5
     assert np.degrees(without_ff) > 3.5
+
+
+def test_failed_init_at_mjdata_raises_once_and_frees():
+    """An init that fails in mj_makeData, after the model compiled (here: a finer timestep than the
+    delay lines were sized for): one error naming the keys, each time, and nothing kept (the
+    plugin frees the mjData as MuJoCo's own -1 path does, then raises the reason)."""
+    import resource
+    m = load_scene()
+    m.opt.timestep = 0.0005
+    rss = []
+    for n in range(300):
+        with pytest.raises(Exception) as info:
+            mujoco.MjData(m)
+        if n in (50, 299):
+            rss.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)  # KiB
+    msg = str(info.value)
+    assert msg.count("config keys 'command_latency', 'telemetry_latency' need") == 1, msg
+    # An mjData is about 1 MB: 250 kept would be 250 MB; allow 20 MB of allocator noise.
+    assert rss[1] - rss[0] < 20_000, rss
+    m.opt.timestep = 0.001
+    mujoco.mj_step(m, mujoco.MjData(m))  # the model is unharmed
