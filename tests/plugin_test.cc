@@ -529,8 +529,24 @@ TEST(PluginRotor, EscSpeedLoopStepMatchesItsLinearModel) {
   const double level = 1.0 - std::exp(-1.0);
   double lo = 0.0, hi = 0.05;
   for (int it = 0; it < 60; ++it) (step(0.5 * (lo + hi)) < level ? lo : hi) = 0.5 * (lo + hi);
-  const auto w = StepResponse(*s, w0, u, 600);
+  const auto w = StepResponse(*s, w0, u, 1000);
   const double t63 = CrossingTime(w, w0 + level * (w1 - w0), dt);
+  // The overshoot: the integrator taking up the prop's added torque carries the speed past the
+  // command before the slow pole settles it (issue 25: the loop is not first order). The
+  // linear model's peak against the flight's, both over the 0.1 s recorded.
+  double model_peak = 0.0, model_peak_t = 0.0, peak = 0.0, peak_t = 0.0;
+  for (size_t n = 0; n < w.size(); ++n) {
+    const double t = n * dt, y = step(t), y_sim = (w[n] - w0) / (w1 - w0);
+    if (y > model_peak) model_peak = y, model_peak_t = t;
+    if (y_sim > peak) peak = y_sim, peak_t = t;
+  }
+  std::cout << "[ measured ] ESC loop overshoot " << (peak - 1) * 100 << " % at " << peak_t * 1e3
+            << " ms (linear model " << (model_peak - 1) * 100 << " % at " << model_peak_t * 1e3
+            << " ms); prop damping c = " << c / (k.K_t * g.kp_A_s_per_rad) * 100 << " % of K_t K_p\n";
+  // 0.5 percentage points and 3 ms: the same causes as t63's 2 % on a 3.5 % peak on a flat top.
+  EXPECT_NEAR(peak, model_peak, 0.005);
+  EXPECT_NEAR(peak_t, model_peak_t, 0.003);
+  EXPECT_GT(peak, 1.02);  // it does overshoot: not first order
   std::cout << "[ measured ] ESC loop " << w0 << " -> " << w1 << ": t63 = " << t63 * 1e3 << " ms, linear model "
             << 0.5 * (lo + hi) * 1e3 << " ms (poles " << p1 << ", " << p2 << " 1/s)\n";
   // 2 %: Euler at dt = tau / 60 (0.8 %), the drag's curvature over the step (c varies 3 %

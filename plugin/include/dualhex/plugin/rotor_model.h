@@ -3,10 +3,13 @@
 //
 // ESC (DShot, speed-governed: the command u in [0, 1] asks for w_ref = u w_max):
 //   speed loop   i_req = K_p (w_ref - w) + x_I,  dx_I/dt = K_i (w_ref - w)
-//                K_p = I_r / (K_t tau_esc): alone it closes the loop with time constant tau_esc
-//                (the prop's damping 2 kappa C_L w is 1-2 % of I_r / tau_esc); K_i = K_p /
-//                (10 tau_esc) removes the steady error with a zero near the slow pole, so the
-//                step response is first order, time constant ~1.1 tau_esc, bandwidth ~1/tau_esc.
+//                K_p = I_r / (K_t tau_esc): alone it closes the loop with time constant tau_esc;
+//                K_i = K_p / (10 tau_esc) removes the steady error. The loop is second order,
+//                not first: near hover (1600 -> 1650 rad/s, tau_esc 6 ms) its poles are at
+//                6.4 ms and 56 ms, the prop's damping 2 kappa C_L w is 4.8 % of K_t K_p, and a
+//                step reaches 63 % in 5.7 ms and then overshoots 3.3 % at 35 ms, while the
+//                integrator takes up the prop's added torque (measured and matched to the
+//                linear model: tests/plugin_test.cc, EscSpeedLoopStepMatchesItsLinearModel).
 //   drive        the terminal voltage for that current, v = e + R i_req, bounded by what PWM
 //                can give: 0 <= v <= v_bat (duty v / v_bat). The current then is (v - e) / R,
 //                bounded by the ESC's current limit; with active braking (complementary PWM)
