@@ -1,11 +1,13 @@
 """Every code sample of README.md and plugin/README.md is run, or says why not (issue 24, item 6).
 
-The fenced ```python, ```bash and ```sh blocks of both files are extracted (indented ones too,
+The fenced ```python, ```bash, ```sh and ```cpp blocks of both files are extracted (indented ones too,
 inside list items) and each runs in a subprocess with this environment (the project's .venv/
 interpreter, PYTHONPATH, DUALHEX_BUILD_DIR, DUALHEX_PLUGIN_LIB of ctest), with a timeout, from a
 scratch folder that mirrors the repository root (its top-level entries as symlinks, build/ the
 build tree under test), so relative paths (scenarios/, models/, build/plugin/...) resolve and
-nothing is written into the checkout. It must exit 0.
+nothing is written into the checkout. It must exit 0. A C++ block is compiled with g++ against
+the MuJoCo of this environment (the wheel's include/ and libmujoco) and run; a block without a
+main() is a fragment of one, and is run as the body of main().
 
 A block that is not run here carries, on the line before its fence, one of
   <!-- not-run: REASON -->                  too costly or unsafe here (REASON says what tests it)
@@ -23,7 +25,7 @@ import pytest
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 FILES = ("README.md", "plugin/README.md")
-LANGS = {"python": "python", "bash": "bash", "sh": "bash"}
+LANGS = {"python": "python", "bash": "bash", "sh": "bash", "cpp": "cpp"}
 TIMEOUT_S = 60
 FENCE = re.compile(r"^(\s*)```(\S*)\s*$")
 MARKER = re.compile(r"^\s*<!--\s*(not-run|run-by):\s*(.*?)\s*-->\s*$")
@@ -76,6 +78,25 @@ def root(tmp_path_factory):
     return here
 
 
+def compile_cpp(code, root, name):
+    """Builds a C++ sample (a fragment becomes main's body) against this environment's MuJoCo."""
+    import glob
+    import mujoco
+    mj = os.path.dirname(mujoco.__file__)
+    lib = sorted(glob.glob(os.path.join(mj, "libmujoco.so.*")))[0]
+    if "int main(" not in code:
+        includes = "".join(l + "\n" for l in code.splitlines() if l.startswith("#include"))
+        body = "".join(l + "\n" for l in code.splitlines() if not l.startswith("#include"))
+        code = includes + "#include <mujoco/mujoco.h>\nint main() {\n" + body + "  return 0;\n}\n"
+    src, exe = os.path.join(root, "..", name + ".cc"), os.path.join(root, "..", name)
+    with open(src, "w") as f:
+        f.write(code)
+    r = subprocess.run(["g++", "-std=c++17", src, f"-I{mj}/include", lib, f"-Wl,-rpath,{mj}", "-o", exe],
+                       capture_output=True, text=True, timeout=TIMEOUT_S)
+    assert r.returncode == 0, f"the C++ sample does not compile:\n{code}\n{r.stderr}"
+    return exe
+
+
 @pytest.mark.parametrize("path,line,lang,code,kind,why", SAMPLES,
                          ids=[f"{p}:{n}:{lang}" for p, n, lang, *_ in SAMPLES])
 def test_sample(path, line, lang, code, kind, why, root):
@@ -88,8 +109,13 @@ def test_sample(path, line, lang, code, kind, why, root):
         with open(os.path.join(REPO, runner)) as f:
             assert "run-by:" in f.read(), f"{path}:{line}: {runner} does not run the run-by samples"
         pytest.skip(f"run by {runner}")
-    cmd = [sys.executable, "-c", code] if LANGS[lang] == "python" else ["bash", "-euo", "pipefail", "-c", code]
     env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
+    if LANGS[lang] == "cpp":
+        cmd = [compile_cpp(code, root, f"sample_{line}")]
+    elif LANGS[lang] == "python":
+        cmd = [sys.executable, "-c", code]
+    else:
+        cmd = ["bash", "-euo", "pipefail", "-c", code]
     r = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True, timeout=TIMEOUT_S)
     print(f"{path}:{line} ({lang}): exit {r.returncode}\n{r.stdout}{r.stderr}")
     assert r.returncode == 0, f"{path}:{line}: the {lang} sample failed:\n{code}\n{r.stderr}"
@@ -104,7 +130,7 @@ def test_every_marker_is_on_a_sample(path):
         # the fence after the marker (blank lines allowed between)
         after = min((ln for ln in fences if ln > n), default=None)
         assert after is not None and any(ln == after and lang in LANGS for ln, lang, *_ in marked), (
-            f"{path}:{n}: {text.strip()} is not on a python/bash/sh sample")
+            f"{path}:{n}: {text.strip()} is not on a python/bash/sh/cpp sample")
     assert len(on_samples) == len(markers(path))
 
 
