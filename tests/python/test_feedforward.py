@@ -140,4 +140,6 @@ def test_without_a_reference_body_the_vehicle_holds_its_first_pose():
         mujoco.mj_step(m, d)
     drift = np.linalg.norm(d.qpos[0:3] - start)
     print(f"[ measured ] without a reference body: {drift * 1e3:.3f} mm from the start after 1 s")
-    assert drift < 5e-3
+    # Measured 0.055 mm; 0.2 mm is about 3.6x that. Flying to the world origin, as it did before,
+    # is 0.8 m.
+    assert drift < 0.2e-3
