@@ -91,13 +91,11 @@ def test_naming_the_vehicle(model):
 
 def test_two_vehicles():
     spec = mujoco.MjSpec()
+    spec.option.timestep = 0.001  # the world's step (attach keeps the parent's): the frame loops' 1 kHz
     for prefix, y in (("a/", -1.0), ("b/", 1.0)):
         frame = spec.worldbody.add_frame(pos=[0, y, 0])
         spec.attach(mujoco.MjSpec.from_file(VEHICLE), prefix=prefix, frame=frame)
-    try:
-        m = spec.compile()
-    except ValueError as e:
-        pytest.skip(f"two attached vehicles do not compile here: {e}")
+    m = spec.compile()
     d = mujoco.MjData(m)
     assert list(dualhex.vehicle_instances(m)) == ["a/dualhex", "b/dualhex"]
     with pytest.raises(ValueError, match="2 dualhex.vehicle instances; name one: vehicle= one of 'a/dualhex', 'b/dualhex'"):
