@@ -77,8 +77,7 @@ mjModel* load_model(const std::string& path, double timestep_s, std::string* err
     *error = path + ": cannot load model: " + one_line(buf);
     return nullptr;
   }
-  m->opt.timestep = timestep_s;
-  return m;
+  return m;  // at timestep_s: compile_at set it in the spec
 }
 
 mjModel* ModelCache::load(const std::string& path, double timestep_s, std::string* error,

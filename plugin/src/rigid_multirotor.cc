@@ -152,8 +152,7 @@ void RigidMultirotor::compute_passive(const mjModel* m, mjData* d) const {
   if (clock_.begin(m, d)) tick(m, d);
   double u[kMaxRotors];
   commands(m, d, u);
-  if (!controller_ && rotors_.command_delay_steps() == 0)  // ctrl is the actuator stage's (vehicle_plugin.cc)
-    for (int i = 0; i < rotors_.count(); ++i) u[i] = ps_.command_history[0][i];
+  rotors_.commands_before_actuation(ps_, !controller_, u);
   rotors_.solve(d, u, run, ps_, &now_);
   BodyWrenches wrenches;
   rotors_.apply_reactions(m, d, run, now_, &wrenches);

@@ -365,6 +365,11 @@ void RotorSet::advance(const mjModel* m, mjData* d, const RotorRunState& run, co
   ps->primed = 1.0;
 }
 
+void RotorSet::commands_before_actuation(const PropulsionState& ps, bool from_ctrl, double* u) const {
+  if (!from_ctrl || command_delay_ != 0) return;
+  for (int i = 0; i < n_; ++i) u[i] = ps.command_history[0][i];
+}
+
 void RotorSet::commands_from_ctrl(const mjModel* m, const mjData* d, double* u) const {
   // MuJoCo zeroes every control when one is bad (mj_fwdActuation, mjWARN_BADCTRL), and the
   // plugin reads d->ctrl itself, so it applies the same rule to the same numbers.

@@ -382,13 +382,8 @@ void VehiclePlugin::commands(const mjModel* m, const mjData* d, double u[6]) con
 }
 
 void VehiclePlugin::commands_before_actuation(const mjModel* m, const mjData* d, double u[6]) const {
-  if ((mode_ == ControlMode::kExternal || !controller_) && rotors_.command_delay_steps() == 0) {
-    // ctrl belongs to the actuator stage (a user may set it after mj_step1): with no latency the
-    // passive stage's spin-up reaction takes the command sent last step, a state.
-    for (int i = 0; i < 6; ++i) u[i] = ps_.command_history[0][i];
-    return;
-  }
   commands(m, d, u);
+  rotors_.commands_before_actuation(ps_, mode_ == ControlMode::kExternal || !controller_, u);
 }
 
 control::ReferenceSample VehiclePlugin::reference_sample(const mjModel* m, const mjData* d) const {

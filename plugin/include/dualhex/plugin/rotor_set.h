@@ -186,6 +186,10 @@ class RotorSet {
   DelayLines delay_lines() const { return DelayLines{std::max(command_delay_, 1), telemetry_delay_ + 1}; }
   // The speed the flight controller reads for rotor i (eRPM telemetry after its latency).
   double telemetry_rad_s(const PropulsionState& ps, int i) const { return ps.telemetry_history[telemetry_delay_][i]; }
+  // The commands the passive stage solves with, before MuJoCo's actuator stage (where a user may
+  // still set ctrl: mj_step1, ctrl, mj_step2): `u` as given, except with ctrl and no latency,
+  // when it is the command sent last step (a state): the spin-up reaction is then a step late.
+  void commands_before_actuation(const PropulsionState& ps, bool from_ctrl, double* u) const;
   // External mode: the commands in d->ctrl as MuJoCo's actuator stage takes them: clamped to
   // ctrlrange (unless mjDSBL_CLAMPCTRL), and all zero when any control of the model is NaN or
   // infinite (MuJoCo's mjWARN_BADCTRL rule for its own actuators).
